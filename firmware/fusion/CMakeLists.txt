@@ -7,7 +7,8 @@ add_library(hins_fusion STATIC
   src/gnss_measurement.cpp
   src/imu_compensation.cpp
   src/nav_history.cpp
-  src/ned_offset.cpp)
+  src/ned_offset.cpp
+  src/corrected_channel.cpp)
 target_include_directories(hins_fusion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hins_fusion PUBLIC hins_nav hins_sensing Eigen3::Eigen)
 hins_core_target(hins_fusion)

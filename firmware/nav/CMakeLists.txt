@@ -5,7 +5,8 @@ add_library(hins_nav STATIC
   src/attitude.cpp
   src/increment_compensation.cpp
   src/strapdown.cpp
-  src/static_alignment.cpp)
+  src/static_alignment.cpp
+  src/altitude_aiding_loop.cpp)
 target_include_directories(hins_nav PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hins_nav PUBLIC hins_sensing Eigen3::Eigen)
 hins_core_target(hins_nav)

@@ -5,18 +5,13 @@
 #include <cmath>
 
 #include "hins/app/firmware_app.hpp"
+#include "hins/sim/sim_clock.hpp"
 #include "hins/test/scoped_no_alloc.hpp"
 
 namespace {
 
-class FakeClock final : public hins::hal::MonotonicClock {
- public:
-  hins::hal::TimeUs now_us() const override { return t; }
-  hins::hal::TimeUs t = 0;
-};
-
-// Rest for the alignment, then a spinning body with lift: enough motion to exercise every
-// branch of the mechanization.
+// Rest for the alignment, then a spinning body with lift, and a boost at 15 s: enough motion to
+// exercise every branch of the mechanization and the hand-over to the autonomous channel.
 class SpinningSource final : public hins::sensing::CycleSampleSource {
  public:
   bool read(std::int64_t t_us, hins::sensing::CycleSample& s) override {
@@ -26,6 +21,7 @@ class SpinningSource final : public hins::sensing::CycleSampleSource {
     const double t = static_cast<double>(t_us) * 1e-6;
     s.acc_mps2 = {0.0, 0.0, -9.81};
     if (t > 10.0) s.gyro_radps = {2 * M_PI, 0.0, 0.0};
+    if (t > 15.0) s.acc_mps2.x() = 20.0;
     return true;
   }
 };
@@ -45,19 +41,21 @@ hins::app::FirmwareConfig config() {
 }
 
 TEST(FirmwareLoop, RunsThousandsOfCyclesWithoutHeapAllocation) {
-  FakeClock clock;
+  hins::sim::SimClock clock;
   SpinningSource source;
   EmptyGnss gnss;
   hins::app::FirmwareApp app(config(), {clock, source, &gnss, nullptr, nullptr});
+  app.report_built_in_test(hins::modes::all_tests_passed());
   ASSERT_TRUE(app.init().ok);
   {
     hins::test::ScopedNoAlloc guard;  // fails the test on any allocation in the scope
     for (int k = 1; k <= 3000; ++k) {
-      clock.t = k * 10000;
-      app.run_cycle({clock.t, 0});
+      clock.advance_to(k * 10000);
+      app.run_cycle({clock.now_us(), 0});
     }
   }
   EXPECT_EQ(app.output().autonomous.mode, hins::app::ChannelMode::gyro);
+  EXPECT_EQ(app.output().launch_t_us, 15010000);
   EXPECT_EQ(app.inputs().samples, 3000u);
   EXPECT_EQ(app.scheduler().cycle_stats().cycles, 3000u);
 }
@@ -72,7 +70,7 @@ TEST(FirmwareLoop, CounterSeesAnAllocationInsideTheLoop) {
 }
 
 TEST(FirmwareLoop, RejectsAnInvalidConfiguration) {
-  FakeClock clock;
+  hins::sim::SimClock clock;
   SpinningSource source;
   hins::app::FirmwareConfig c = config();
   c.alignment.duration_s = 0.0;

@@ -1,18 +1,17 @@
 #pragma once
 // A simulated flight for the filter tests: truth (hins_sim_truth) -> sensor models
-// (hins_sim_sensors) -> levelling at rest -> the corrected channel (nav::Strapdown + ImuCompensation)
-// with GnssInsFilter, wired the way the app wires it (gnss_ins_filter.hpp). Host test code.
+// (hins_sim_sensors) -> levelling at rest -> the corrected channel (fusion::CorrectedChannel, the
+// wiring the app uses). Host test code.
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <numbers>
 #include <vector>
 
-#include "hins/fusion/gnss_ins_filter.hpp"
+#include "hins/fusion/corrected_channel.hpp"
 #include "hins/fusion/ned_offset.hpp"
 #include "hins/nav/attitude.hpp"
 #include "hins/nav/static_alignment.hpp"
-#include "hins/nav/strapdown.hpp"
 #include "hins/sim/sensor_suite.hpp"
 #include "hins/sim/truth_generator.hpp"
 
@@ -82,12 +81,12 @@ class FusionFlight {
   }
 
   const sim::TruthPoint& truth() const { return now_; }
-  const nav::NavState& nav() const { return ins_.state(); }
-  const GnssInsFilter& filter() const { return filter_; }
-  const ImuCompensation& compensation() const { return comp_; }
+  const nav::NavState& nav() const { return channel_.state(); }
+  const GnssInsFilter& filter() const { return channel_.filter(); }
+  const ImuCompensation& compensation() const { return channel_.compensation(); }
   const sim::SensorSuite& sensors() const { return sensors_; }
   const std::vector<FixRecord>& fixes() const { return fixes_; }
-  bool filter_running() const { return filter_.initialised(); }
+  bool filter_running() const { return channel_.running(); }
 
   // Errors "estimate minus truth", the filter's conventions (error_state.hpp).
   Eigen::Vector3d position_error_ned_m() const {
@@ -98,7 +97,9 @@ class FusionFlight {
     return -nav::rotation_vector_from_quat(nav().q_nb * now_.q_nb.conjugate());
   }
   // The x-gyro scale factor the channel now believes in (compensation plus pending estimate).
-  double scale_factor_estimate() const { return comp_.gyro_scale_x + filter_.error_state()(kGyroScaleX); }
+  double scale_factor_estimate() const {
+    return channel_.compensation().gyro_scale_x + channel_.filter().error_state()(kGyroScaleX);
+  }
   double scale_factor_truth() const { return setup_.sensors.gyro.scale_factor.x(); }
 
  private:
@@ -112,26 +113,17 @@ class FusionFlight {
     inc.dv_mps = sample.acc_mps2 * inc.dt_s;
     sensing::GnssFix fix;
     const bool have_fix = sensors_.gnss(iv.end, t_us, fix);
-    if (!filter_.initialised()) {
+    if (!channel_.running()) {
       align_.add(inc);
       if (iv.t_end_s >= setup_.align_s - 1e-9) {
         const sim::TruthPoint& p0 = truth_.initial();
         nav::NavState s;
-        if (align_.solve(p0.lat_rad, p0.lon_rad, p0.h_m, p0.yaw_rad, s)) {
-          ins_.reset(s);
-          (void)filter_.reset(s, t_us, setup_.filter);
-        }
+        if (align_.solve(p0.lat_rad, p0.lon_rad, p0.h_m, p0.yaw_rad, s)) (void)channel_.start(s, t_us, setup_.filter);
       }
       return;
     }
-    comp_.compensate(inc);
-    ins_.update(inc);
-    filter_.propagate(ins_.state(), inc, t_us);
-    if (have_fix && (!hook || hook(fix))) {
-      const UpdateResult r = filter_.update(fix);
-      filter_.apply_corrections(ins_.mutable_state(), comp_);
-      fixes_.push_back({iv.t_end_s, fix, r});
-    }
+    channel_.step(inc, t_us);
+    if (have_fix && (!hook || hook(fix))) fixes_.push_back({iv.t_end_s, fix, channel_.fuse(fix)});
   }
 
   FlightSetup setup_;
@@ -139,9 +131,7 @@ class FusionFlight {
   sim::SensorSuite sensors_;
   sim::TruthPoint now_;
   nav::StaticAlignment align_;
-  nav::Strapdown ins_;
-  ImuCompensation comp_;
-  GnssInsFilter filter_;
+  CorrectedChannel channel_;
   std::vector<FixRecord> fixes_;
 };
 

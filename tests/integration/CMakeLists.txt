@@ -3,3 +3,5 @@ hins_add_test(integration_device_path_test SOURCES device_path_test.cpp LIBS hin
 hins_add_test(integration_telemetry_roundtrip_test SOURCES telemetry_roundtrip_test.cpp LIBS hins_sim_cli)
 target_compile_definitions(integration_telemetry_roundtrip_test PRIVATE HINS_TLM_EXE="$<TARGET_FILE:hins-tlm>")
 add_dependencies(integration_telemetry_roundtrip_test hins-tlm)
+hins_add_test(integration_two_channels_seed_test SOURCES two_channels_seed_test.cpp LIBS hins_sim_cli TIMEOUT 600)
+hins_add_test(integration_aircraft_fusion_monte_carlo_test SOURCES aircraft_fusion_monte_carlo_test.cpp LIBS hins_sim_cli LABELS long TIMEOUT 7200)

@@ -11,7 +11,7 @@ namespace {
 constexpr std::int64_t kCycleUs = 10000;
 constexpr double kG = 9.81;
 
-BuiltInTestResult all_passed() { return {true, true, true, true, true, true, true}; }
+BuiltInTestResult all_passed() { return all_tests_passed(); }
 
 // Drives the machine at 100 Hz; each cycle's inputs come from the fields below.
 class Rig {
@@ -203,6 +203,21 @@ TEST(FlightModeImu, SilentImuIsAFaultInAnyModeAfterBit) {
   EXPECT_EQ(r.m.last_transition().reason, TransitionReason::imu_lost);
   Rig before;  // in bit the sensors may not run yet: no fault
   EXPECT_EQ(before.run(1.0), FlightMode::bit);
+}
+
+TEST(FlightModeImu, SilenceIsTimedFromTheFirstSample) {
+  // The reference board's chips deliver their first sample 1.8 s after power-up, after the
+  // built-in test has passed: that wait is not an IMU loss.
+  Rig r;
+  r.in.bit = all_passed();
+  r.in.imu_sample = false;
+  EXPECT_EQ(r.run(2.0), FlightMode::align);
+  r.in.imu_sample = true;
+  EXPECT_EQ(r.run(0.5), FlightMode::align);
+  r.in.imu_sample = false;
+  EXPECT_EQ(r.run(0.09), FlightMode::align);
+  EXPECT_EQ(r.cycle(), FlightMode::fault);
+  EXPECT_EQ(r.m.last_transition().reason, TransitionReason::imu_lost);
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ TEST(FlightModeSeedLaunch, BoostIsDetectedFromItsFirstSample) {
   FlightModeMachine m;
   m.reset(FlightModeConfig{}, 0);
   FlightModeInputs in;
-  in.bit = {true, true, true, true, true, true, true};
+  in.bit = all_tests_passed();
   double max_fx_at_rest = -1e9;
   std::int64_t flight_at_us = -1;
   while (!truth.done()) {

@@ -8,5 +8,6 @@ hins_add_test(nav_increment_compensation_test SOURCES increment_compensation_tes
 hins_add_test(nav_strapdown_test SOURCES strapdown_test.cpp LIBS hins_nav)
 hins_add_test(nav_static_alignment_test SOURCES static_alignment_test.cpp LIBS hins_nav)
 hins_add_test(nav_spinning_cruise_test SOURCES spinning_cruise_test.cpp LIBS hins_nav)
+hins_add_test(nav_altitude_aiding_loop_test SOURCES altitude_aiding_loop_test.cpp LIBS hins_nav)
 
 hins_add_benchmark(nav_bench SOURCES nav_bench.cpp LIBS hins_nav)

@@ -8,17 +8,23 @@ namespace hins::app {
 // their sum for tasks that can share a cycle must fit the period (checked by init()).
 //   name            rate  phase  budget  what
 //   sense           100     0    1500    one SI sample per channel from the seam; hybrid gyro/ABINS rate
-//   nav_autonomous  100     0    2500    alignment, then the strapdown step
-//   aiding          100     0     500    drain GNSS fixes and altimeter samples
-//   publish         100     0     300    NavOutput for the recorder
+//   aiding          100     0     300    drain GNSS fixes and altimeter samples
+//   alignment       100     0     300    levelling at rest; at its end both channels start
+//   nav_corrected   100     0    1500    corrected channel: compensated strapdown, covariance, fixes
+//   modes           100     0     100    flight-mode machine (BIT, align, ready, launch, GNSS lost)
+//   nav_autonomous  100     0    2500    autonomous channel: slaved until launch, then inertial + altitude loop
+//   publish         100     0     300    NavOutput for the recorder (the selected solution)
 //   telemetry       100     0     800    the CAN frames due this cycle (docs/telemetry.md)
 std::array<sched::Task, FirmwareApp::kTaskCount> FirmwareApp::task_table() {
   return {{
       {kTaskNames[0], 100, 0, 1500, &FirmwareApp::task_sense, this},
-      {kTaskNames[1], 100, 0, 2500, &FirmwareApp::task_nav_autonomous, this},
-      {kTaskNames[2], 100, 0, 500, &FirmwareApp::task_aiding, this},
-      {kTaskNames[3], 100, 0, 300, &FirmwareApp::task_publish, this},
-      {kTaskNames[4], 100, 0, 800, &FirmwareApp::task_telemetry, this},
+      {kTaskNames[1], 100, 0, 300, &FirmwareApp::task_aiding, this},
+      {kTaskNames[2], 100, 0, 300, &FirmwareApp::task_alignment, this},
+      {kTaskNames[3], 100, 0, 1500, &FirmwareApp::task_nav_corrected, this},
+      {kTaskNames[4], 100, 0, 100, &FirmwareApp::task_modes, this},
+      {kTaskNames[5], 100, 0, 2500, &FirmwareApp::task_nav_autonomous, this},
+      {kTaskNames[6], 100, 0, 300, &FirmwareApp::task_publish, this},
+      {kTaskNames[7], 100, 0, 800, &FirmwareApp::task_telemetry, this},
   }};
 }
 
@@ -40,6 +46,10 @@ ConfigCheck FirmwareApp::init() {
   if (!a.ok()) return {false, "abins.geometry", abins::to_string(a.rule)};
   alignment_.reset();
   autonomous_mode_ = ChannelMode::align;
+  handed_over_ = false;
+  corrected_.stop();
+  modes_.reset(cfg_.modes, ports_.clock.now_us());
+  alt_loop_.reset(cfg_.altitude_aiding);
   return {};
 }
 
@@ -49,8 +59,11 @@ void FirmwareApp::run_cycle(const hal::TickResult& tick) {
 }
 
 void FirmwareApp::task_sense(void* self) { static_cast<FirmwareApp*>(self)->sense(); }
-void FirmwareApp::task_nav_autonomous(void* self) { static_cast<FirmwareApp*>(self)->nav_autonomous(); }
 void FirmwareApp::task_aiding(void* self) { static_cast<FirmwareApp*>(self)->aiding(); }
+void FirmwareApp::task_alignment(void* self) { static_cast<FirmwareApp*>(self)->alignment(); }
+void FirmwareApp::task_nav_corrected(void* self) { static_cast<FirmwareApp*>(self)->nav_corrected(); }
+void FirmwareApp::task_modes(void* self) { static_cast<FirmwareApp*>(self)->update_modes(); }
+void FirmwareApp::task_nav_autonomous(void* self) { static_cast<FirmwareApp*>(self)->nav_autonomous(); }
 void FirmwareApp::task_publish(void* self) { static_cast<FirmwareApp*>(self)->publish(); }
 void FirmwareApp::task_telemetry(void* self) { static_cast<FirmwareApp*>(self)->telemetry(); }
 
@@ -74,32 +87,6 @@ void FirmwareApp::sense() {
   autonomous_increment_.dtheta_rad = rate_.omega_b_radps * dt_s;
 }
 
-void FirmwareApp::nav_autonomous() {
-  if (!have_sample_) return;  // a missing sample is flagged, never integrated as zero motion
-  if (autonomous_mode_ == ChannelMode::align_failed) return;
-  if (autonomous_mode_ == ChannelMode::align) {
-    alignment_.add(autonomous_increment_);
-    // The rest ends duration_s after power-up (t = 0 on the firmware clock), however late the
-    // first sample came (the sensors' self-tests take time): levelling must not see the launch.
-    const auto align_us = static_cast<std::int64_t>(cfg_.alignment.duration_s * 1e6 + 0.5);
-    if (sample_.t_us >= align_us) {
-      nav::NavState s;
-      const AlignmentConfig& a = cfg_.alignment;
-      // Too few samples at rest to level (sensors late or missing): refuse to navigate rather
-      // than level on the launch.
-      if (alignment_.solve(a.lat_rad, a.lon_rad, a.h_m, a.yaw_rad, s)) {
-        autonomous_.reset(s);
-        autonomous_mode_ = ChannelMode::gyro;
-      } else {
-        autonomous_mode_ = ChannelMode::align_failed;
-      }
-    }
-    return;
-  }
-  autonomous_.update(autonomous_increment_);
-  autonomous_mode_ = rate_.source == abins::RateSource::abins ? ChannelMode::abins : ChannelMode::gyro;
-}
-
 void FirmwareApp::aiding() {
   fix_count_ = 0;
   if (ports_.gnss != nullptr) {
@@ -109,10 +96,118 @@ void FirmwareApp::aiding() {
       ++inputs_.gnss_fixes;
     }
   }
+  alt_count_ = 0;
   if (ports_.altimeter != nullptr) {
-    while (ports_.altimeter->poll(cycle_end_us_, last_alt_)) ++inputs_.alt_samples;
+    sensing::AltSample a;
+    while (alt_count_ < kMaxAltPerCycle && ports_.altimeter->poll(cycle_end_us_, a)) {
+      alts_[alt_count_++] = a;
+      ++inputs_.alt_samples;
+    }
   }
 }
+
+void FirmwareApp::alignment() {
+  if (!have_sample_ || !aligning()) return;  // a missing sample is flagged, never levelled on as rest
+  // A launch (or any fault) before the levelling finished: the attitude is unknown, and
+  // levelling on the boost would make it wrong. Refuse to navigate.
+  if (modes_.mode() == modes::FlightMode::fault) {
+    autonomous_mode_ = ChannelMode::align_failed;
+    return;
+  }
+  alignment_.add(increment_);
+  // The rest ends duration_s after power-up (t = 0 on the firmware clock), however late the
+  // first sample came (the sensors' self-tests take time): levelling must not see the launch.
+  const auto align_us = static_cast<std::int64_t>(cfg_.alignment.duration_s * 1e6 + 0.5);
+  if (sample_.t_us < align_us) return;
+  const AlignmentConfig& a = cfg_.alignment;
+  // Too few samples at rest to level (sensors late or missing): refuse to navigate rather
+  // than level on the launch.
+  if (!alignment_.solve(a.lat_rad, a.lon_rad, a.h_m, a.yaw_rad, levelled_)) {
+    autonomous_mode_ = ChannelMode::align_failed;
+    return;
+  }
+  autonomous_.reset(levelled_);
+  autonomous_mode_ = ChannelMode::gyro;
+  alt_loop_.reset(cfg_.altitude_aiding);
+  // An invalid filter configuration was refused by init(); start() cannot fail here.
+  if (cfg_.corrected.enabled) (void)corrected_.start(levelled_, sample_.t_us, cfg_.corrected.filter);
+}
+
+void FirmwareApp::nav_corrected() {
+  fix_used_this_cycle_ = false;
+  if (have_sample_) corrected_.step(increment_, sample_.t_us);
+  for (std::size_t i = 0; i < fix_count_; ++i) {
+    fix_results_[i] = corrected_.fuse(fixes_[i]);  // not_initialised before the channel runs
+    if (fix_results_[i].error == fusion::FixError::not_initialised) continue;
+    if (fix_results_[i].used()) {
+      fix_used_this_cycle_ = true;
+      last_fix_used_us_ = cycle_end_us_;
+      ++inputs_.gnss_fixes_used;
+    } else {
+      ++inputs_.gnss_fixes_refused;
+    }
+  }
+}
+
+void FirmwareApp::update_modes() {
+  modes::FlightModeInputs in;
+  in.t_us = cycle_end_us_;
+  in.bit = bit_;
+  in.imu_sample = have_sample_;
+  if (have_sample_) in.f_b_mps2 = sample_.acc_mps2;
+  in.alignment_done = is_navigating(autonomous_mode_);
+  in.gnss_fix_used = fix_used_this_cycle_;
+  modes_.update(in);
+}
+
+void FirmwareApp::nav_autonomous() {
+  if (!have_sample_ || !is_navigating(autonomous_mode_)) return;
+  // The seed's hand-over (SEED-METHOD.md chapter 4): on the ground the autonomous channel is the
+  // corrected one; from the launch on it is inertial, so that no receiver fault after launch can
+  // reach it. The launch is confirmed only launch_persistence_s later, so the channel stops
+  // following at the first sample of a launch-like run and integrates it on its own; a knock
+  // that does not persist hands it back to the corrected state. The state taken over is the
+  // corrected one at the launch itself, not one a fix has moved since.
+  if (!handed_over_ && corrected_.running()) {
+    if (!modes_.launched() && !modes_.launch_pending()) {
+      autonomous_.mutable_state() = corrected_.state();
+      autonomous_mode_ = rate_.source == abins::RateSource::abins ? ChannelMode::abins : ChannelMode::gyro;
+      return;
+    }
+  }
+  handed_over_ = modes_.launched() || !corrected_.running();
+  autonomous_.update(autonomous_increment_);
+  nav::NavState& s = autonomous_.mutable_state();
+  for (std::size_t i = 0; i < alt_count_; ++i) (void)alt_loop_.add_sample(s, sample_.t_us, alts_[i]);
+  alt_loop_.correct(s, sample_.t_us, autonomous_increment_.dt_s);
+  autonomous_mode_ = rate_.source == abins::RateSource::abins ? ChannelMode::abins : ChannelMode::gyro;
+}
+
+bool FirmwareApp::gnss_valid() const {
+  if (!corrected_.running() || last_fix_used_us_ < 0) return false;
+  return static_cast<double>(cycle_end_us_ - last_fix_used_us_) * 1e-6 < cfg_.modes.gnss_lost_after_s;
+}
+
+namespace {
+
+// While aligning: the configured position at rest and the levelling so far.
+nav::NavState aligning_state(const nav::StaticAlignment& alignment, const AlignmentConfig& c) {
+  nav::NavState s;
+  if (!alignment.solve(c.lat_rad, c.lon_rad, c.h_m, c.yaw_rad, s)) {
+    s.lat_rad = c.lat_rad;
+    s.lon_rad = c.lon_rad;
+    s.h_m = c.h_m;
+  }
+  return s;
+}
+
+void set_channel(ChannelOutput& out, ChannelMode mode, const nav::NavState& s) {
+  out.mode = mode;
+  out.state = s;
+  out.euler_rad = nav::euler_from_dcm(s.q_nb.toRotationMatrix());
+}
+
+}  // namespace
 
 void FirmwareApp::publish() {
   // The solution is valid at the end of the sample's interval, which on the device path lags
@@ -120,28 +215,38 @@ void FirmwareApp::publish() {
   output_.t_us = have_sample_ ? sample_.t_us : cycle_end_us_;
   output_.sample_ok = have_sample_;
   output_.sample_health = have_sample_ ? sample_.health : 0;
-  ChannelOutput& a = output_.autonomous;
-  a.mode = autonomous_mode_;
-  if (autonomous_mode_ == ChannelMode::align || autonomous_mode_ == ChannelMode::align_failed) {
-    // While aligning, publish the configured position at rest and the levelling so far.
-    const AlignmentConfig& c = cfg_.alignment;
-    nav::NavState s;
-    if (!alignment_.solve(c.lat_rad, c.lon_rad, c.h_m, c.yaw_rad, s)) {
-      s.lat_rad = c.lat_rad;
-      s.lon_rad = c.lon_rad;
-      s.h_m = c.h_m;
-    }
-    a.state = s;
-  } else {
-    a.state = autonomous_.state();
-  }
-  a.euler_rad = nav::euler_from_dcm(a.state.q_nb.toRotationMatrix());
-  // Until GNSS fusion lands there is no corrected channel: the selected solution is the
-  // autonomous one (the seed's rule for GNSS-invalid, and autonomous attitude always).
-  output_.corrected.mode = ChannelMode::off;
-  output_.selected = a;
-}
+  output_.flight_mode = modes_.mode();
+  output_.launch_t_us = modes_.launch_time_us();
+  output_.gnss_valid = gnss_valid();
+  output_.altitude_aided = handed_over_ && alt_loop_.active(output_.t_us);
 
+  const bool navigating = is_navigating(autonomous_mode_);
+  const nav::NavState a = navigating ? autonomous_.state() : aligning_state(alignment_, cfg_.alignment);
+  set_channel(output_.autonomous, autonomous_mode_, a);
+  if (!cfg_.corrected.enabled) {
+    output_.corrected.mode = ChannelMode::off;
+  } else if (corrected_.running()) {
+    set_channel(output_.corrected, ChannelMode::gyro, corrected_.state());  // gyros, never ABINS
+  } else {
+    set_channel(output_.corrected, autonomous_mode_, a);  // aligning (or failed): the same levelling
+  }
+
+  // The seed's recommendation: position and velocity from the corrected channel while GNSS is
+  // valid, from the autonomous one otherwise; attitude from the autonomous channel always (its
+  // roll comes from ABINS and the extremum correction, the corrected channel's from the x-gyro,
+  // whose scale factor the filter only learns slowly).
+  nav::NavState sel = a;
+  output_.selected_position = navigating ? PositionSource::autonomous : PositionSource::none;
+  if (navigating && output_.gnss_valid) {
+    const nav::NavState& c = corrected_.state();
+    sel.lat_rad = c.lat_rad;
+    sel.lon_rad = c.lon_rad;
+    sel.h_m = c.h_m;
+    sel.v_ned_mps = c.v_ned_mps;
+    output_.selected_position = PositionSource::corrected;
+  }
+  set_channel(output_.selected, autonomous_mode_, sel);
+}
 
 namespace {
 
@@ -154,6 +259,27 @@ telemetry::AttitudeMode attitude_mode(ChannelMode m) {
     case ChannelMode::abins: return telemetry::AttitudeMode::abins;
   }
   return telemetry::AttitudeMode::off;
+}
+
+telemetry::SolutionSource solution_source(PositionSource p) {
+  switch (p) {
+    case PositionSource::none: return telemetry::SolutionSource::none;
+    case PositionSource::corrected: return telemetry::SolutionSource::corrected;
+    case PositionSource::autonomous: return telemetry::SolutionSource::autonomous;
+  }
+  return telemetry::SolutionSource::none;
+}
+
+telemetry::FlightMode flight_mode(modes::FlightMode m) {
+  switch (m) {
+    case modes::FlightMode::bit: return telemetry::FlightMode::built_in_test;
+    case modes::FlightMode::align: return telemetry::FlightMode::alignment;
+    case modes::FlightMode::ready: return telemetry::FlightMode::ready;
+    case modes::FlightMode::flight: return telemetry::FlightMode::flight;
+    case modes::FlightMode::gnss_lost: return telemetry::FlightMode::flight_gnss_lost;
+    case modes::FlightMode::fault: return telemetry::FlightMode::fault;
+  }
+  return telemetry::FlightMode::fault;
 }
 
 void fill_channel(const ChannelOutput& c, const Eigen::Vector3d& rates, telemetry::ChannelTelemetry& t) {
@@ -183,10 +309,9 @@ void FirmwareApp::telemetry() {
   fill_channel(output_.selected, rates, in.channel(telemetry::Channel::selected));
   fill_channel(output_.autonomous, rates, in.channel(telemetry::Channel::autonomous));
   fill_channel(output_.corrected, rates, in.channel(telemetry::Channel::corrected));
-  in.selected_source =
-      is_navigating(output_.selected.mode) ? telemetry::SolutionSource::autonomous : telemetry::SolutionSource::none;
-  in.flight_mode = is_navigating(output_.autonomous.mode) ? telemetry::FlightMode::flight : telemetry::FlightMode::alignment;
-  in.in_flight = is_navigating(output_.autonomous.mode);
+  in.selected_source = solution_source(output_.selected_position);
+  in.flight_mode = flight_mode(output_.flight_mode);
+  in.in_flight = modes_.launched();
   in.sample_ok = output_.sample_ok;
   in.sample_health = output_.sample_health;
   in.missing_samples = inputs_.missing_samples;

@@ -14,6 +14,22 @@ ConfigCheck check_config(const FirmwareConfig& cfg) {
   if (!(std::fabs(a.lon_rad) <= kPi)) return {false, "alignment.lon", "[-180, 180] deg"};
   if (!(a.h_m >= -1000.0 && a.h_m <= 100000.0)) return {false, "alignment.h_m", "[-1000, 100000] m"};
   if (!(std::fabs(a.yaw_rad) <= 2 * kPi)) return {false, "alignment.yaw", "[-360, 360] deg"};
+  if (cfg.corrected.enabled) {
+    const fusion::FusionConfigCheck f = fusion::check_fusion_config(cfg.corrected.filter);
+    if (!f.ok) return {false, f.field, f.allowed};
+  }
+  if (cfg.altitude_aiding.enabled) {
+    const nav::AltitudeAidingCheck h = nav::check_config(cfg.altitude_aiding);
+    if (!h.ok) return {false, h.field, h.allowed};
+  }
+  const modes::FlightModeConfig& m = cfg.modes;
+  if (!(m.launch_accel_x_mps2 > 0.0 && m.launch_accel_x_mps2 <= 10000.0))
+    return {false, "modes.launch_accel_x_mps2", "(0, 10000] m/s^2"};
+  if (!(m.launch_persistence_s >= 0.0 && m.launch_persistence_s <= 10.0))
+    return {false, "modes.launch_persistence_s", "[0, 10] s"};
+  if (!(m.gnss_lost_after_s > 0.0 && m.gnss_lost_after_s <= 600.0)) return {false, "modes.gnss_lost_after_s", "(0, 600] s"};
+  if (!(m.imu_lost_after_s >= 0.01 && m.imu_lost_after_s <= 10.0)) return {false, "modes.imu_lost_after_s", "[0.01, 10] s"};
+  if (!(m.bit_timeout_s > 0.0 && m.bit_timeout_s <= 600.0)) return {false, "modes.bit_timeout_s", "(0, 600] s"};
   return {};
 }
 

@@ -52,14 +52,15 @@ FlightMode FlightModeMachine::update(const FlightModeInputs& in) {
     if (in.bit.complete) {
       const TransitionReason v = bit_verdict(in.bit);
       enter(v == TransitionReason::bit_passed ? FlightMode::align : FlightMode::fault, v, in.t_us);
-      // The IMU's silence is timed from here: before the tests pass the sensors may not run.
-      last_sample_us_ = in.t_us;
     } else if (in.t_us - bit_start_us_ >= to_us(cfg_.bit_timeout_s)) {
       enter(FlightMode::fault, TransitionReason::bit_timeout, in.t_us);
     }
     return mode_;
   }
-  if (in.t_us - last_sample_us_ >= to_us(cfg_.imu_lost_after_s)) {
+  // The IMU's silence is timed from its first sample: the chips' start-up (self-tests, filter
+  // settling, 1.8 s on the reference board) may outlast the built-in test, and a levelling that
+  // gets too few samples refuses on its own (align_failed).
+  if (last_sample_us_ >= 0 && in.t_us - last_sample_us_ >= to_us(cfg_.imu_lost_after_s)) {
     enter(FlightMode::fault, TransitionReason::imu_lost, in.t_us);
     return mode_;
   }

@@ -16,7 +16,8 @@ constexpr ValueName kAttitudeModeNames[] = {named(AttitudeMode::off), named(Atti
                                             named(AttitudeMode::gyro), named(AttitudeMode::abins)};
 constexpr ValueName kFlightModeNames[] = {
     named(FlightMode::built_in_test), named(FlightMode::alignment), named(FlightMode::ready),
-    named(FlightMode::launch),        named(FlightMode::flight),    named(FlightMode::flight_gnss_lost)};
+    named(FlightMode::launch),        named(FlightMode::flight),    named(FlightMode::flight_gnss_lost),
+    named(FlightMode::fault)};
 constexpr ValueName kRollStateNames[] = {
     named(RollCorrectionState::inactive), named(RollCorrectionState::acquiring),
     named(RollCorrectionState::locked), named(RollCorrectionState::lost)};

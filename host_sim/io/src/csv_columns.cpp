@@ -35,7 +35,9 @@ const std::vector<std::string>& gnss() {
 }
 
 const std::vector<std::string>& gnss_optional() {
-  static const std::vector<std::string> c{"t_rx"};
+  // t_rx: arrival at the firmware; lat_rad, lon_rad: the firmware's own values, so that a
+  // replay fuses exactly the fix the run fused (degrees do not convert back to the same bits).
+  static const std::vector<std::string> c{"t_rx", "lat_rad", "lon_rad"};
   return c;
 }
 
@@ -51,7 +53,8 @@ const std::vector<std::string>& truth() {
 }
 
 const std::vector<std::string>& nav() {
-  static const auto c = concat(truth(), {"mode"});
+  // mode: the channel's attitude source (or align); flight_mode: the firmware's (modes/flight_mode.hpp).
+  static const auto c = concat(truth(), {"mode", "flight_mode"});
   return c;
 }
 

@@ -115,7 +115,7 @@ InputError CsvTable::error(std::size_t row, std::string_view column,
 }
 
 CsvTable read_csv(const std::filesystem::path& file, const std::vector<std::string>& required,
-                  const std::vector<std::string>& optional, bool last_column_is_text) {
+                  const std::vector<std::string>& optional, std::size_t text_columns) {
   if (required.empty()) throw std::invalid_argument("read_csv: no required columns given");
   CsvTable table;
   table.file = file.string();
@@ -136,7 +136,8 @@ CsvTable read_csv(const std::filesystem::path& file, const std::vector<std::stri
   if (!have_header) throw InputError(table.file + ": no header line (the file holds no data)");
 
   const std::size_t width = table.columns.size();
-  const std::size_t numeric = last_column_is_text ? width - 1 : width;
+  if (text_columns > width) fail(std::to_string(text_columns) + " text columns asked for, but the header has " + std::to_string(width));
+  const std::size_t numeric = width - text_columns;
   const auto t_col = table.find("t");
   const bool check_time = t_col && *t_col < numeric;
   while (reader.next(line)) {
@@ -157,7 +158,10 @@ CsvTable read_csv(const std::filesystem::path& file, const std::vector<std::stri
     if (check_time && !table.rows.empty() && !(values[*t_col] > table.rows.back()[*t_col]))
       fail("column 't': '" + std::string(fields[*t_col]) + "' is not after the previous row's " +
            format_number(table.rows.back()[*t_col]) + " (time must increase)");
-    if (last_column_is_text) table.text_column.emplace_back(fields.back());
+    if (text_columns > 0) {
+      table.text_column.emplace_back(fields[numeric]);
+      table.texts.emplace_back(fields.begin() + static_cast<std::ptrdiff_t>(numeric), fields.end());
+    }
     table.rows.push_back(std::move(values));
     table.line_numbers.push_back(reader.line_number());
   }

@@ -49,19 +49,26 @@ void CsvWriter::row(std::span<const double> values) {
 }
 
 void CsvWriter::row_with_text(std::span<const double> values, std::string_view last_text_column) {
-  if (values.size() + 1 != column_count_)
-    throw std::invalid_argument(file_.string() + ": row of " + std::to_string(values.size()) +
-                                " values and a text for " + std::to_string(column_count_) +
+  row_with_texts(values, std::span<const std::string_view>(&last_text_column, 1));
+}
+
+void CsvWriter::row_with_texts(std::span<const double> values, std::span<const std::string_view> text_columns) {
+  if (values.size() + text_columns.size() != column_count_)
+    throw std::invalid_argument(file_.string() + ": row of " + std::to_string(values.size()) + " values and " +
+                                std::to_string(text_columns.size()) + " texts for " + std::to_string(column_count_) +
                                 " columns");
-  if (breaks_a_field(last_text_column))
-    throw std::invalid_argument(file_.string() + ": text field '" +
-                                std::string(last_text_column) + "' holds ',' or a line break");
+  for (const std::string_view t : text_columns)
+    if (breaks_a_field(t))
+      throw std::invalid_argument(file_.string() + ": text field '" + std::string(t) + "' holds ',' or a line break");
   line_.clear();
   for (const double v : values) {
     append_number(line_, v);
     line_ += ',';
   }
-  line_ += last_text_column;
+  for (std::size_t i = 0; i < text_columns.size(); ++i) {
+    if (i) line_ += ',';
+    line_ += text_columns[i];
+  }
   write_line();
 }
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <stdexcept>
 
 #include "hins/app/board_firmware.hpp"
@@ -28,6 +29,8 @@ LockstepRunner::LockstepRunner(const app::FirmwareConfig& fw, TaskCostModel cost
       gnss_receiver_(gnss_receiver) {}
 
 namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string failed_chips(const drivers::ReferenceBoardSampleSource::StartReport& r) {
   std::string s;
@@ -73,6 +76,8 @@ LockstepResult LockstepRunner::run() {
   } else {
     injected_firmware = std::make_unique<app::FirmwareApp>(fw_, app::FirmwarePorts{clock, samples, gnss_source, &alt, &observer, &can});
     firmware = injected_firmware.get();
+    // Samples injected after the drivers: there are no chips to test, so every test passed.
+    firmware->report_built_in_test(modes::all_tests_passed());
   }
   const app::ConfigCheck check = firmware->init();
   if (!check.ok)
@@ -84,6 +89,8 @@ LockstepResult LockstepRunner::run() {
   in.fixes.reserve(16);
   in.alts.reserve(16);
   std::array<NavErrorStats, 3> stats;
+  FusionConsistency consistency;
+  modes::FlightModeTransition last_transition = firmware->flight_modes().last_transition();
   // Truth of the last few cycles: on the device path the solution is valid a cycle before the tick.
   std::deque<std::pair<std::int64_t, NavRow>> recent_truth;
   LockstepResult r;
@@ -132,6 +139,24 @@ LockstepResult LockstepRunner::run() {
     const NavRow* truth = nullptr;
     for (const auto& [tt, row] : recent_truth)
       if (tt == out.t_us) truth = &row;
+    const modes::FlightModeTransition& tr = firmware->flight_modes().last_transition();
+    if (tr.t_us != last_transition.t_us || tr.to != last_transition.to) {
+      r.mode_transitions.push_back({static_cast<double>(tr.t_us) / 1e6, modes::to_string(tr.from), modes::to_string(tr.to),
+                                    modes::to_string(tr.reason)});
+      last_transition = tr;
+    }
+    // The filter's verdict on each fix, and (with truth) its NEES after the cycle's updates.
+    bool fix_used = false;
+    for (std::size_t i = 0; i < firmware->fix_count(); ++i) fix_used = fix_used || firmware->fix_result(i).used();
+    NeesEpoch nees{kNaN, kNaN, kNaN};
+    if (fix_used && truth != nullptr && out.sample_ok) nees = consistency.add_epoch(firmware->corrected(), *truth);
+    for (std::size_t i = 0; i < firmware->fix_count(); ++i) {
+      const fusion::UpdateResult& fr = firmware->fix_result(i);
+      if (fr.error == fusion::FixError::not_initialised) continue;
+      consistency.add_nis(fr);
+      const bool last_used = fr.used() && i + 1 == firmware->fix_count();
+      logs_.fusion_fix(firmware->fix(i), fr, last_used ? nees : NeesEpoch{kNaN, kNaN, kNaN});
+    }
     if (truth != nullptr && out.sample_ok) {
       logs_.errors(out, *truth);
       const app::ChannelOutput* channels[3] = {&out.corrected, &out.autonomous, &out.selected};
@@ -156,6 +181,14 @@ LockstepResult LockstepRunner::run() {
   r.abins_switch_count = firmware->rate_switch().switch_count();
   r.abins_time_in_abins_s = firmware->rate_switch().time_in_abins_s();
   r.distance_m = provider_.distance_m();
+  r.final_flight_mode = modes::to_string(firmware->flight_modes().mode());
+  if (firmware->flight_modes().launched())
+    r.launch_t_s = static_cast<double>(firmware->flight_modes().launch_time_us()) / 1e6;
+  r.corrected_enabled = fw_.corrected.enabled;
+  r.fusion_counters = firmware->corrected().filter().counters();
+  r.fusion_consistency = consistency.summary();
+  r.altitude_aiding_enabled = fw_.altitude_aiding.enabled;
+  r.altitude_aiding = firmware->altitude_aiding().counters();
   std::optional<ChannelErrorSummary>* outs[3] = {&r.corrected, &r.autonomous, &r.selected};
   for (std::size_t c = 0; c < 3; ++c)
     if (stats[c].rows() > 0) *outs[c] = stats[c].summary(r.distance_m);

@@ -48,13 +48,17 @@ RecordedFlight::RecordedFlight(const RecordingFiles& f, std::int64_t cycle_us) :
   if (f.gnss) {
     Timed g;
     g.table = read_csv(*f.gnss, columns::gnss(), columns::gnss_optional());
-    const bool has_rx = g.table.columns.size() > columns::gnss().size();
+    const std::optional<std::size_t> rx_col = g.table.find("t_rx");
+    gnss_lat_rad_col_ = g.table.find("lat_rad");
+    gnss_lon_rad_col_ = g.table.find("lon_rad");
+    if (gnss_lat_rad_col_.has_value() != gnss_lon_rad_col_.has_value())
+      throw InputError(f.gnss->string() + ": columns lat_rad and lon_rad must be given both or neither");
     for (std::size_t i = 0; i < g.table.rows.size(); ++i) {
       const auto& row = g.table.rows[i];
       const std::int64_t valid = to_us(row[0]);
-      const std::int64_t rx = has_rx ? to_us(row.back()) : valid;
+      const std::int64_t rx = rx_col ? to_us(row[*rx_col]) : valid;
       if (rx < valid)
-        throw InputError(where(*f.gnss, g.table, i) + ": column 't_rx': " + std::to_string(row.back()) +
+        throw InputError(where(*f.gnss, g.table, i) + ": column 't_rx': " + std::to_string(row[*rx_col]) +
                          " is before the fix's time of validity t = " + std::to_string(row[0]));
       gnss_valid_us_.push_back(valid);
       g.t_us.push_back(cycle_at_or_after(rx, cycle_us));
@@ -101,8 +105,8 @@ bool RecordedFlight::next(std::int64_t t_us, CycleInputs& in) {
       sensing::GnssFix fx;
       fx.t_us = gnss_valid_us_[i];
       fx.t_rx_us = gnss_->t_us[i];
-      fx.lat_rad = r[1] * kDegToRad;
-      fx.lon_rad = r[2] * kDegToRad;
+      fx.lat_rad = gnss_lat_rad_col_ ? r[*gnss_lat_rad_col_] : r[1] * kDegToRad;
+      fx.lon_rad = gnss_lon_rad_col_ ? r[*gnss_lon_rad_col_] : r[2] * kDegToRad;
       fx.h_m = r[3];
       fx.v_ned_mps = {r[4], r[5], r[6]};
       fx.pos_std_m = r[7];

@@ -19,12 +19,13 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
   return a;
 }
 
-void write_nav(CsvWriter& w, const app::ChannelOutput& c, std::int64_t t_us) {
+void write_nav(CsvWriter& w, const app::ChannelOutput& c, std::int64_t t_us, modes::FlightMode flight_mode) {
   if (c.mode == app::ChannelMode::off) return;
   const NavRow r = nav_row(c, t_us);
   const std::array<double, 10> v{r.t_s, r.lat_deg, r.lon_deg, r.h_m, r.v_ned_mps.x(), r.v_ned_mps.y(),
                                  r.v_ned_mps.z(), r.roll_deg, r.pitch_deg, r.yaw_deg};
-  w.row_with_text(v, app::to_string(c.mode));
+  const std::array<std::string_view, 2> texts{app::to_string(c.mode), modes::to_string(flight_mode)};
+  w.row_with_texts(v, texts);
 }
 
 void write_error(CsvWriter& w, const app::ChannelOutput& c, std::int64_t t_us, const NavRow& truth) {
@@ -43,6 +44,13 @@ void write_error(CsvWriter& w, const app::ChannelOutput& c, std::int64_t t_us, c
 const std::vector<std::string>& error_columns() {
   static const std::vector<std::string> c{"t", "dn_m", "de_m", "dd_m", "dvn_mps", "dve_mps", "dvd_mps",
                                           "droll_deg", "dpitch_deg", "dyaw_deg"};
+  return c;
+}
+
+const std::vector<std::string>& fusion_columns() {
+  static const std::vector<std::string> c{"t", "t_rx", "nis_pos", "nis_vel", "innov_n_m", "innov_e_m", "innov_d_m",
+                                          "innov_vn_mps", "innov_ve_mps", "innov_vd_mps", "nees_pos", "nees_vel",
+                                          "nees_att", "pos_status", "vel_status"};
   return c;
 }
 
@@ -65,12 +73,13 @@ RunLogs::RunLogs(const std::filesystem::path& dir, bool record_inputs, bool chip
       selected_(dir / "nav_selected.csv", columns::nav()),
       corrected_err_(dir / "errors_corrected.csv", error_columns()),
       autonomous_err_(dir / "errors_autonomous.csv", error_columns()),
+      fusion_(dir / "fusion.csv", fusion_columns()),
       candump_(dir / "telemetry.candump"),
       chip_axes_(chip_axes) {
   if (!record_inputs) return;
   sensors_.emplace(dir / "sensors.csv",
                    chip_axes ? with(columns::sensors(), columns::sensors_optional()) : columns::sensors());
-  gnss_.emplace(dir / "gnss.csv", with(columns::gnss(), {"t_rx"}));
+  gnss_.emplace(dir / "gnss.csv", with(columns::gnss(), columns::gnss_optional()));
   alt_.emplace(dir / "alt.csv", columns::alt());
   truth_.emplace(dir / "truth.csv", columns::truth());
 }
@@ -90,9 +99,9 @@ void RunLogs::sample(const sensing::CycleSample& s) {
 
 void RunLogs::gnss(const sensing::GnssFix& f) {
   if (!gnss_) return;
-  const std::array<double, 10> v{seconds(f.t_us), f.lat_rad * kRadToDeg, f.lon_rad * kRadToDeg, f.h_m,
+  const std::array<double, 12> v{seconds(f.t_us), f.lat_rad * kRadToDeg, f.lon_rad * kRadToDeg, f.h_m,
                                  f.v_ned_mps.x(), f.v_ned_mps.y(), f.v_ned_mps.z(), f.pos_std_m,
-                                 f.vel_std_mps, seconds(f.t_rx_us)};
+                                 f.vel_std_mps, seconds(f.t_rx_us), f.lat_rad, f.lon_rad};
   gnss_->row(v);
 }
 
@@ -110,14 +119,23 @@ void RunLogs::truth(const NavRow& r) {
 }
 
 void RunLogs::nav(const app::NavOutput& out) {
-  write_nav(corrected_, out.corrected, out.t_us);
-  write_nav(autonomous_, out.autonomous, out.t_us);
-  write_nav(selected_, out.selected, out.t_us);
+  write_nav(corrected_, out.corrected, out.t_us, out.flight_mode);
+  write_nav(autonomous_, out.autonomous, out.t_us, out.flight_mode);
+  write_nav(selected_, out.selected, out.t_us, out.flight_mode);
 }
 
 void RunLogs::errors(const app::NavOutput& out, const NavRow& truth) {
   write_error(corrected_err_, out.corrected, out.t_us, truth);
   write_error(autonomous_err_, out.autonomous, out.t_us, truth);
+}
+
+void RunLogs::fusion_fix(const sensing::GnssFix& f, const fusion::UpdateResult& r, const NeesEpoch& nees) {
+  const Eigen::Vector3d& p = r.position.innovation;
+  const Eigen::Vector3d& v = r.velocity.innovation;
+  const std::array<double, 13> values{seconds(f.t_us), seconds(f.t_rx_us), r.position.nis, r.velocity.nis, p.x(), p.y(),
+                                      p.z(), v.x(), v.y(), v.z(), nees.position, nees.velocity, nees.attitude};
+  const std::array<std::string_view, 2> texts{fusion::to_string(r.position.status), fusion::to_string(r.velocity.status)};
+  fusion_.row_with_texts(values, texts);
 }
 
 void RunLogs::close() {
@@ -128,6 +146,7 @@ void RunLogs::close() {
   selected_.close();
   corrected_err_.close();
   autonomous_err_.close();
+  fusion_.close();
   candump_.close();
 }
 

@@ -157,6 +157,36 @@ app::FirmwareConfig parse_firmware(ConfigTable f, ConfigTable ab, const Trajecto
   return fw;
 }
 
+// [fusion]: the corrected channel. The filter's receiver model defaults to the scenario's
+// receiver (the firmware is configured with its receiver's specification, not with the truth).
+void parse_fusion(ConfigTable f, const GnssModelConfig& rx, app::CorrectedChannelConfig& c) {
+  fusion::FusionConfig& k = c.filter;
+  c.enabled = f.boolean("enabled", c.enabled);
+  k.lever_arm_b_m = f.vec3("lever_arm_m", rx.lever_arm_b_m, {-10, 10});
+  k.pos_white_std_ned_m = f.vec3("pos_white_std_m", rx.pos_white_std_ned_m.cwiseMax(0.01), {0.001, 1e4});
+  k.pos_correlated_std_ned_m = f.vec3("pos_correlated_std_m", rx.pos_gm_std_ned_m.cwiseMax(0.01), {0.001, 1e4});
+  k.pos_correlated_tau_s = f.number("pos_correlated_tau_s", rx.pos_gm_tau_s, {1e-3, 1e7});
+  k.vel_std_ned_mps = f.vec3("vel_std_mps", rx.vel_white_std_ned_mps.cwiseMax(0.001), {1e-4, 1e3});
+  k.gate_chi2 = f.number("gate_chi2", k.gate_chi2, {1, 1e6});
+  k.max_consecutive_rejections = static_cast<int>(f.integer("max_consecutive_rejections", k.max_consecutive_rejections, 0, 1000));
+  k.init_pos_std_m = f.number("init_pos_std_m", k.init_pos_std_m, {1e-3, 1e6});
+  k.init_vel_std_mps = f.number("init_vel_std_mps", k.init_vel_std_mps, {1e-4, 1e3});
+  k.init_yaw_std_rad = f.number("init_yaw_std_deg", k.init_yaw_std_rad / kDeg, {1e-3, 180}) * kDeg;
+  k.init_gyro_scale_x_std = f.number("init_gyro_scale_x_ppm", k.init_gyro_scale_x_std * 1e6, {1e-3, 1e5}) * 1e-6;
+}
+
+void parse_altitude_aiding(ConfigTable a, nav::AltitudeAidingConfig& c) {
+  c.enabled = a.boolean("enabled", c.enabled);
+  c.time_constant_s = a.number("time_constant_s", c.time_constant_s, {1, 1000});
+  c.max_residual_m = a.number("max_residual_m", c.max_residual_m, {0.1, 1e5});
+}
+
+void parse_modes(ConfigTable m, modes::FlightModeConfig& c) {
+  c.launch_accel_x_mps2 = m.number("launch_accel_x_mps2", c.launch_accel_x_mps2, {0.1, 10000});
+  c.launch_persistence_s = m.number("launch_persistence_s", c.launch_persistence_s, {0, 10});
+  c.gnss_lost_after_s = m.number("gnss_lost_after_s", c.gnss_lost_after_s, {0.1, 600});
+}
+
 TaskCostModel parse_cost_model(ConfigTable c) {
   // Simulated cost of one run of each task (docs/scheduler.md says where the defaults come from).
   TaskCostModel m;
@@ -225,6 +255,9 @@ Scenario load_scenario(const std::string& name_or_path, const std::vector<std::s
   // [abins] is the name for the hybrid switch's keys (abins.enabled, abins.switch_dps).
   s.firmware = parse_firmware(root.table("firmware"), root.table("abins"), s.trajectory.start,
                               s.sensors.redundant.nominal.channels[0].rho_b_m.norm());
+  parse_fusion(root.table("fusion"), s.sensors.gnss, s.firmware.corrected);
+  parse_altitude_aiding(root.table("altitude_aiding"), s.firmware.altitude_aiding);
+  parse_modes(root.table("modes"), s.firmware.modes);
   s.cost_model = parse_cost_model(root.table("sim").table("task_cost"));
   doc.finish();
   checked(s.file, "trajectory", [&] { validate(s.trajectory); return 0; });

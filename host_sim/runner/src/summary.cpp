@@ -76,11 +76,41 @@ nlohmann::ordered_json summary_json(const SummaryContext& ctx, const LockstepRes
   j["abins"] = {{"enabled", r.abins_enabled},
                 {"switch_count", r.abins_switch_count},
                 {"time_in_abins_s", number_or_null(r.abins_time_in_abins_s)}};
+  nlohmann::ordered_json transitions = nlohmann::ordered_json::array();
+  for (const ModeTransitionRecord& m : r.mode_transitions)
+    transitions.push_back({{"t_s", number_or_null(m.t_s)}, {"from", m.from}, {"to", m.to}, {"reason", m.reason}});
+  j["modes"] = {{"final", r.final_flight_mode},
+                {"launch_t_s", opt(r.launch_t_s)},
+                {"transitions", transitions}};
+  const FusionConsistencySummary& fc = r.fusion_consistency;
+  auto chi2 = [](const Chi2Stats& c) {
+    return nlohmann::ordered_json{{"epochs", c.epochs},
+                                  {"mean", c.epochs ? number_or_null(c.mean()) : nlohmann::ordered_json()},
+                                  {"inside_95_fraction", c.epochs ? number_or_null(c.fraction_inside_95()) : nlohmann::ordered_json()}};
+  };
+  const fusion::FusionCounters& fk = r.fusion_counters;
+  j["fusion"] = {{"enabled", r.corrected_enabled},
+                 {"position", {{"accepted", fk.position.accepted}, {"rejected", fk.position.rejected}, {"forced", fk.position.forced}}},
+                 {"velocity", {{"accepted", fk.velocity.accepted}, {"rejected", fk.velocity.rejected}, {"forced", fk.velocity.forced}}},
+                 {"fixes_invalid", fk.fixes_invalid},
+                 {"fixes_outside_history", fk.fixes_outside_history},
+                 {"nis_position", chi2(fc.nis_pos)},
+                 {"nis_velocity", chi2(fc.nis_vel)},
+                 {"nees_position", chi2(fc.nees_pos)},
+                 {"nees_velocity", chi2(fc.nees_vel)},
+                 {"nees_attitude", chi2(fc.nees_att)},
+                 {"covariance_spd", fc.covariance_ok},
+                 {"min_correlation_eigenvalue", fc.nees_pos.epochs ? number_or_null(fc.min_eigenvalue) : nlohmann::ordered_json()}};
+  j["altitude_aiding"] = {{"enabled", r.altitude_aiding_enabled},
+                          {"used", r.altitude_aiding.used},
+                          {"rejected", r.altitude_aiding.rejected}};
   j["inputs"] = {{"samples", r.inputs.samples},
                  {"missing_samples", r.inputs.missing_samples},
                  {"unhealthy_samples", r.inputs.unhealthy_samples},
                  {"gnss_fixes", r.inputs.gnss_fixes},
-                 {"alt_samples", r.inputs.alt_samples}};
+                 {"alt_samples", r.inputs.alt_samples},
+                 {"gnss_fixes_used", r.inputs.gnss_fixes_used},
+                 {"gnss_fixes_refused", r.inputs.gnss_fixes_refused}};
   return j;
 }
 
@@ -99,6 +129,17 @@ std::string summary_text(const SummaryContext& ctx, const LockstepResult& r) {
     t += std::string("  ") + name + ": position error final " + fmt(s.pos_err_final_m, "%.4g") + " m (" +
          fmt(s.pos_err_final_pct, "%.3g") + " % of distance), roll error rms " + fmt(s.roll_err_rms_deg, "%.3g") +
          " deg, max " + fmt(s.roll_err_max_deg, "%.3g") + " deg\n";
+  }
+  t += "  modes: " + r.final_flight_mode + " at the end, launch " +
+       (r.launch_t_s ? fmt(r.launch_t_s, "%.2f") + " s" : std::string("not detected")) + "; ";
+  if (r.corrected_enabled) {
+    const FusionConsistencySummary& fc = r.fusion_consistency;
+    t += "fusion: " + std::to_string(r.fusion_counters.position.accepted) + " position fixes accepted, " +
+         std::to_string(r.fusion_counters.position.rejected) + " rejected; NEES pos/vel/att mean " +
+         fmt(fc.nees_pos.mean(), "%.2f") + "/" + fmt(fc.nees_vel.mean(), "%.2f") + "/" + fmt(fc.nees_att.mean(), "%.2f") +
+         ", NIS pos/vel " + fmt(fc.nis_pos.mean(), "%.2f") + "/" + fmt(fc.nis_vel.mean(), "%.2f") + "\n";
+  } else {
+    t += "fusion: off\n";
   }
   t += "  scheduler: " + std::to_string(r.sim_cycles.cycle_overruns) + " cycle overruns, simulated max cycle " +
        std::to_string(r.sim_cycles.max_cycle_us) + " us, host max cycle " + fmt(r.host_max_cycle_us, "%.1f") +

@@ -8,6 +8,10 @@ std::uint32_t default_task_cost_us(const std::string& task) {
   if (task == "sense") return 100;
   if (task == "nav_autonomous") return 200;
   if (task == "aiding") return 20;
+  if (task == "alignment") return 10;
+  // 19-state covariance propagation, 3.9 us on the host (BM_FusionPropagate), + its strapdown.
+  if (task == "nav_corrected") return 150;
+  if (task == "modes") return 10;
   if (task == "publish") return 40;
   if (task == "telemetry") return 60;
   return 50;

@@ -82,16 +82,20 @@ TEST(CsvReader, OptionalColumnsInAnyOrderAfterTheRequiredOnes) {
   EXPECT_EQ(s.rows[0][s.find("b2").value()], 17);
 }
 
-TEST(CsvReader, LastColumnAsText) {
+TEST(CsvReader, TrailingColumnsAsText) {
   const auto file =
       write_csv("nav.csv",
-                "t,lat_deg,lon_deg,h_m,vn_mps,ve_mps,vd_mps,roll_deg,pitch_deg,yaw_deg,mode\n"
-                "0,48.5,35,500,0,0,0,0,0,0,alignment\n0.01,48.5,35,500,0,0,0,1,0,0,flight\n");
-  const CsvTable t = read_csv(file, columns::nav(), {}, true);
-  EXPECT_EQ(t.columns.size(), 11u);
+                "t,lat_deg,lon_deg,h_m,vn_mps,ve_mps,vd_mps,roll_deg,pitch_deg,yaw_deg,mode,flight_mode\n"
+                "0,48.5,35,500,0,0,0,0,0,0,align,align\n0.01,48.5,35,500,0,0,0,1,0,0,abins,flight\n");
+  const CsvTable t = read_csv(file, columns::nav(), {}, 2);
+  EXPECT_EQ(t.columns.size(), 12u);
   EXPECT_EQ(t.rows[1].size(), 10u);
   EXPECT_EQ(t.rows[1][7], 1.0);
-  EXPECT_EQ(t.text_column, (std::vector<std::string>{"alignment", "flight"}));
+  EXPECT_EQ(t.text_column, (std::vector<std::string>{"align", "abins"}));
+  EXPECT_EQ(t.texts[1], (std::vector<std::string>{"abins", "flight"}));
+  // Read as one text column, the mode column must be a number, and is refused as one.
+  EXPECT_EQ(input_error([&] { read_csv(file, columns::nav(), {}, 1); }),
+            file.string() + ":2: column 'mode': 'align' is not a number");
 }
 
 TEST(CsvReader, HeaderOnlyIsAnEmptyTable) {

@@ -13,6 +13,9 @@
 #include "hins/hal/can.hpp"
 #include "hins/hal/clock.hpp"
 #include "hins/hal/tick.hpp"
+#include "hins/fusion/corrected_channel.hpp"
+#include "hins/modes/flight_mode.hpp"
+#include "hins/nav/altitude_aiding_loop.hpp"
 #include "hins/nav/static_alignment.hpp"
 #include "hins/nav/strapdown.hpp"
 #include "hins/sched/cyclic_executive.hpp"
@@ -38,19 +41,26 @@ struct InputCounters {
   std::uint32_t unhealthy_samples = 0;
   std::uint32_t gnss_fixes = 0;
   std::uint32_t alt_samples = 0;
+  std::uint32_t gnss_fixes_used = 0;     // accepted (or forced) by the corrected channel's filter
+  std::uint32_t gnss_fixes_refused = 0;  // rejected, invalid or outside the state history
 };
 
 class FirmwareApp {
  public:
-  static constexpr std::size_t kTaskCount = 5;
+  static constexpr std::size_t kTaskCount = 8;
   // The task names, in table order (the simulator's cost model and the logs key on them).
-  static constexpr const char* kTaskNames[kTaskCount] = {"sense", "nav_autonomous", "aiding", "publish",
-                                                         "telemetry"};
+  static constexpr const char* kTaskNames[kTaskCount] = {"sense",  "aiding",         "alignment", "nav_corrected",
+                                                         "modes",  "nav_autonomous", "publish",   "telemetry"};
 
   FirmwareApp(const FirmwareConfig& cfg, const FirmwarePorts& ports);
 
   // Checks the configuration and the task table once; the firmware refuses to run otherwise.
   ConfigCheck init();
+
+  // The power-up built-in test as the platform ran it (chip IDs, self-tests, calibration file):
+  // the flight-mode machine leaves `bit` on it. A platform without chips of its own (the SI seam
+  // in simulation) reports every test passed.
+  void report_built_in_test(const modes::BuiltInTestResult& bit) { bit_ = bit; }
 
   // One 100 Hz cycle, released by the tick: runs the task table.
   void run_cycle(const hal::TickResult& tick);
@@ -66,22 +76,35 @@ class FirmwareApp {
   const InputCounters& inputs() const { return inputs_; }
   const sched::CyclicExecutive& scheduler() const { return scheduler_; }
   const abins::HybridRateSwitch& rate_switch() const { return rate_switch_; }
+  const fusion::CorrectedChannel& corrected() const { return corrected_; }
+  // The filter's verdicts on the fixes of the last cycle (fix_count() of them, same order).
+  const fusion::UpdateResult& fix_result(std::size_t i) const { return fix_results_[i]; }
+  const modes::FlightModeMachine& flight_modes() const { return modes_; }
+  const nav::AltitudeAidingLoop& altitude_aiding() const { return alt_loop_; }
 
  private:
   // The task table: rate groups in execution order (see task_table() in firmware_app.cpp).
   static void task_sense(void* self);
-  static void task_nav_autonomous(void* self);
   static void task_aiding(void* self);
+  static void task_alignment(void* self);
+  static void task_nav_corrected(void* self);
+  static void task_modes(void* self);
+  static void task_nav_autonomous(void* self);
   static void task_publish(void* self);
   static void task_telemetry(void* self);
   std::array<sched::Task, kTaskCount> task_table();
 
   void sense();
-  void nav_autonomous();
   void aiding();
+  void alignment();
+  void nav_corrected();
+  void update_modes();
+  void nav_autonomous();
   void publish();
   void telemetry();
 
+  bool aligning() const { return autonomous_mode_ == ChannelMode::align; }
+  bool gnss_valid() const;
   FirmwareConfig cfg_;
   FirmwarePorts ports_;
   std::array<sched::Task, kTaskCount> tasks_;
@@ -97,12 +120,26 @@ class FirmwareApp {
   nav::ImuIncrement autonomous_increment_{};  // ω_x from the hybrid switch
 
   nav::StaticAlignment alignment_;
+  nav::NavState levelled_;  // the alignment's result, both channels start from it
+
+  fusion::CorrectedChannel corrected_;
+  bool fix_used_this_cycle_ = false;
+  std::int64_t last_fix_used_us_ = -1;
+
+  modes::BuiltInTestResult bit_;
+  modes::FlightModeMachine modes_;
+
   nav::Strapdown autonomous_;
   ChannelMode autonomous_mode_ = ChannelMode::align;
+  bool handed_over_ = false;  // the autonomous channel navigates on its own (after launch)
+  nav::AltitudeAidingLoop alt_loop_;
 
   std::array<sensing::GnssFix, kMaxFixesPerCycle> fixes_{};
+  std::array<fusion::UpdateResult, kMaxFixesPerCycle> fix_results_{};
   std::size_t fix_count_ = 0;
-  sensing::AltSample last_alt_;
+  static constexpr std::size_t kMaxAltPerCycle = 4;
+  std::array<sensing::AltSample, kMaxAltPerCycle> alts_{};
+  std::size_t alt_count_ = 0;
 
   InputCounters inputs_;
   NavOutput output_;

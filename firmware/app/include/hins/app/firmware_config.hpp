@@ -5,6 +5,9 @@
 #include <cstdint>
 
 #include "hins/abins/hybrid_rate_switch.hpp"
+#include "hins/fusion/fusion_config.hpp"
+#include "hins/modes/flight_mode.hpp"
+#include "hins/nav/altitude_aiding_loop.hpp"
 
 namespace hins::app {
 
@@ -17,12 +20,28 @@ struct AlignmentConfig {
   double yaw_rad = 0;
 };
 
+// The corrected channel (INS + GNSS, docs/fusion.md). It starts from the levelling at rest, so
+// its initial velocity is known to the launcher's vibration, not to a receiver's 0.1 m/s: a
+// first fix must not pull the velocity that the autonomous channel inherits at launch.
+struct CorrectedChannelConfig {
+  bool enabled = true;  // false: no corrected channel (nav_corrected.csv stays empty)
+  fusion::FusionConfig filter = [] {
+    fusion::FusionConfig f;
+    f.init_vel_std_mps = 0.01;
+    return f;
+  }();
+};
+
 struct FirmwareConfig {
   std::uint32_t cycle_us = 10000;  // the 100 Hz base rate; only 10000 is supported
   AlignmentConfig alignment;
   // The autonomous channel's roll-axis rate: x-gyro below abins.switch_dps, the nine-accelerometer
   // block above it (docs/abins.md). enabled = false: the standard configuration, gyros only.
   abins::AbinsConfig abins;
+  CorrectedChannelConfig corrected;
+  // The autonomous channel's vertical, aided by the altimeter (never by GNSS, never by truth).
+  nav::AltitudeAidingConfig altitude_aiding;
+  modes::FlightModeConfig modes;
 };
 
 struct ConfigCheck {

@@ -3,6 +3,7 @@
 // navigation state at its time of validity rather than at its (later) arrival: at 400 m/s every
 // 10 ms of latency is 4 m, and at 360 deg/s the lever arm turns by 3.6 deg.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include <Eigen/Core>

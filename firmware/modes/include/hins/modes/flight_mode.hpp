@@ -3,7 +3,8 @@
 //   bit --(all power-up tests pass)--> align --(levelling solved)--> ready
 //   ready --(specific force along x above threshold for the persistence time)--> flight
 //   flight <--(no accepted GNSS fix for gnss_lost_after_s / an accepted fix)--> gnss_lost
-//   any failed test, BIT timeout, launch during alignment, lost IMU --> fault (latched)
+//   any failed test, BIT timeout, launch during alignment, lost IMU (no sample for imu_lost_after_s
+//   once samples have started) --> fault (latched)
 #include <cstdint>
 
 #include <Eigen/Core>
@@ -74,6 +75,10 @@ struct BuiltInTestResult {
   bool clocks_ok = false;
 };
 
+// Every test run and passed: what a platform without sensors of its own to test reports (samples
+// injected after the drivers), and where a board's report starts before its failures.
+constexpr BuiltInTestResult all_tests_passed() { return {true, true, true, true, true, true, true}; }
+
 struct FlightModeInputs {
   std::int64_t t_us = 0;  // cycle time, firmware clock
   BuiltInTestResult bit;
@@ -106,6 +111,8 @@ class FlightModeMachine {
   FlightMode mode() const { return mode_; }
   const FlightModeTransition& last_transition() const { return last_; }
   bool launched() const { return launch_us_ >= 0; }
+  // A launch-like run of samples has begun but not yet persisted (it may still be a knock).
+  bool launch_pending() const { return !launched() && run_start_us_ >= 0; }
   // First sample of the persistent run that detected the launch (-1 before): the hand-over time.
   std::int64_t launch_time_us() const { return launch_us_; }
 

@@ -18,7 +18,7 @@ inline constexpr std::size_t kChannelCount = 3;
 // What drives a channel's attitude (the hybrid switch), or that it is still aligning.
 enum class AttitudeMode : std::uint8_t { off, align, gyro, abins };
 enum class SolutionSource : std::uint8_t { none, autonomous, corrected };
-enum class FlightMode : std::uint8_t { built_in_test, alignment, ready, launch, flight, flight_gnss_lost };
+enum class FlightMode : std::uint8_t { built_in_test, alignment, ready, launch, flight, flight_gnss_lost, fault };
 enum class RollCorrectionState : std::uint8_t { inactive, acquiring, locked, lost };
 
 constexpr const char* to_string(AttitudeMode m) {
@@ -46,6 +46,7 @@ constexpr const char* to_string(FlightMode m) {
     case FlightMode::launch: return "launch";
     case FlightMode::flight: return "flight";
     case FlightMode::flight_gnss_lost: return "flight_gnss_lost";
+    case FlightMode::fault: return "fault";
   }
   return "unknown";
 }

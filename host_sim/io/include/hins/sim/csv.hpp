@@ -44,6 +44,8 @@ class CsvWriter {
   void row(std::span<const double> values);
   // One value per column but the last, which is text without ',' or line breaks.
   void row_with_text(std::span<const double> values, std::string_view last_text_column);
+  // One value per column but the last text_columns.size(), which are texts as above.
+  void row_with_texts(std::span<const double> values, std::span<const std::string_view> text_columns);
   // Flushes; OutputError if anything could not be written. Closing again does nothing.
   void close();
 
@@ -60,7 +62,8 @@ struct CsvTable {
   std::vector<std::string> columns;       // the header, text column included
   std::vector<std::vector<double>> rows;  // the numeric columns (all but a text column)
   std::vector<std::size_t> line_numbers;  // 1-based line of each row in the file
-  std::vector<std::string> text_column;   // one per row if the last column is text
+  std::vector<std::string> text_column;   // one per row: the first text column, if any
+  std::vector<std::vector<std::string>> texts;  // one per row: all its text columns, if any
 
   std::optional<std::size_t> find(std::string_view column) const;
   // The error for a check the caller makes on a value: "<file>:<line>: column '<c>': <problem>".
@@ -73,6 +76,6 @@ struct CsvTable {
 // nav file's mode. If a numeric column t exists, it must increase from row to row. Reads
 // gzip (by content, whatever the name) and plain files alike.
 CsvTable read_csv(const std::filesystem::path& file, const std::vector<std::string>& required,
-                  const std::vector<std::string>& optional = {}, bool last_column_is_text = false);
+                  const std::vector<std::string>& optional = {}, std::size_t text_columns = 0);
 
 }  // namespace hins::sim

@@ -6,10 +6,12 @@
 // logs what went in and what came out.
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "hins/app/firmware_app.hpp"
 #include "hins/drivers/reference_board.hpp"
+#include "hins/sim/fusion_consistency.hpp"
 #include "hins/sim/nav_error_stats.hpp"
 #include "hins/sim/run_logs.hpp"
 #include "hins/sim/task_cost_model.hpp"
@@ -44,6 +46,11 @@ struct TaskReport {
   HostTaskTime host;     // host wall time, for information
 };
 
+struct ModeTransitionRecord {
+  double t_s = 0;
+  std::string from, to, reason;
+};
+
 struct LockstepResult {
   std::uint64_t cycles = 0;
   sched::CycleStats sim_cycles;
@@ -56,6 +63,17 @@ struct LockstepResult {
   bool abins_enabled = false;
   std::optional<ChannelErrorSummary> corrected, autonomous, selected;
   double distance_m = 0;
+  // Flight modes: every transition, the last mode, the detected launch (= the hand-over).
+  std::vector<ModeTransitionRecord> mode_transitions;
+  std::string final_flight_mode;
+  std::optional<double> launch_t_s;
+  // The corrected channel's filter: counters, and its consistency against the truth.
+  bool corrected_enabled = false;
+  fusion::FusionCounters fusion_counters;
+  FusionConsistencySummary fusion_consistency;
+  // The autonomous channel's altitude loop.
+  bool altitude_aiding_enabled = false;
+  nav::AltitudeAidingCounters altitude_aiding;
 };
 
 class SimulatedBoard;

@@ -33,6 +33,7 @@ class RecordedFlight final : public CycleInputProvider {
   Timed sensors_;
   std::optional<Timed> gnss_, alt_, truth_;
   std::vector<std::int64_t> gnss_valid_us_;
+  std::optional<std::size_t> gnss_lat_rad_col_, gnss_lon_rad_col_;  // exact radians, when recorded
   bool chip_axes_ = false;
   std::optional<NavRow> last_truth_;
   double distance_m_ = 0;

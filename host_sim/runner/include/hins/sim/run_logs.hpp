@@ -7,9 +7,11 @@
 #include <optional>
 
 #include "hins/app/nav_output.hpp"
+#include "hins/fusion/gnss_ins_filter.hpp"
 #include "hins/hal/can.hpp"
 #include "hins/sim/candump.hpp"
 #include "hins/sim/csv.hpp"
+#include "hins/sim/fusion_consistency.hpp"
 #include "hins/sim/nav_error_stats.hpp"
 #include "hins/sensing/aiding_samples.hpp"
 #include "hins/sensing/cycle_sample.hpp"
@@ -19,6 +21,9 @@ namespace hins::sim {
 // Columns of errors_<channel>.csv: t, position error N/E/D (m), velocity error N/E/D (m/s),
 // roll/pitch/yaw error (deg), each nav − truth at the same t.
 const std::vector<std::string>& error_columns();
+
+// Columns of fusion.csv (docs/file-formats.md).
+const std::vector<std::string>& fusion_columns();
 
 class RunLogs {
  public:
@@ -31,6 +36,9 @@ class RunLogs {
   void nav(const app::NavOutput& out);
   // errors_<channel>.csv: nav − truth for the channels that navigate (the plots read these).
   void errors(const app::NavOutput& out, const NavRow& truth);
+  // fusion.csv: one row per fix the corrected channel's filter processed; nees: the epoch's
+  // NEES against the truth after the update (NaN without truth, or for a fix not used).
+  void fusion_fix(const sensing::GnssFix& f, const fusion::UpdateResult& r, const NeesEpoch& nees);
   // telemetry.candump: the CAN frames the firmware sent, for can-utils' canplayer and hins-tlm.
   void can_frame(const hal::CanFrame& f) { candump_.write(f); }
   void close();
@@ -39,6 +47,7 @@ class RunLogs {
   std::optional<CsvWriter> sensors_, gnss_, alt_, truth_;
   CsvWriter corrected_, autonomous_, selected_;
   CsvWriter corrected_err_, autonomous_err_;
+  CsvWriter fusion_;
   CandumpWriter candump_;
   bool chip_axes_;
 };

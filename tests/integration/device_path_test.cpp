@@ -4,9 +4,12 @@
 // loop stays allocation-free, and replaying the device run's own log reproduces its nav files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -50,10 +53,54 @@ fs::path run(const std::string& name, std::vector<std::string> sets) {
   return out;
 }
 
-// Known gap (Foundation II stays open): during the 360 deg/s spin the accelerometer channels
-// differ from the exact averages by up to ~0.006 m/s² (tens of LSB), as a ~40 µs timing offset
-// of the 1 Hz lateral signal would; the chips' filter delays are estimates (docs/board.md).
-// The gyro matches within an LSB. The bounds below pin today's state so it cannot get worse.
+// LSB of each chip at the board's settings (docs/board.md): ICM-42688-P 20-bit FIFO packets,
+// 19-bit gyro at ±2000 dps (131.072 LSB/dps) and 18-bit accelerometer at ±16 g (8192 LSB/g);
+// ADXL355 at ±8 g, 64000 LSB/g.
+constexpr double kG = 9.80665;
+constexpr double kGyroLsb = M_PI / 180.0 / 131.072;  // rad/s
+constexpr double kImuAccelLsb = kG / 8192.0;        // m/s²
+constexpr double kArmAccelLsb = kG / 64000.0;       // m/s²
+
+// Where trajectory segments join (the launch at 10 s, the end of the spin-up at 20 s) the
+// truth's specific force or angular acceleration steps: infinite jerk, which no band-limited
+// chip passes. A chip's filter spreads a step S over its impulse response, and the share of it
+// that lands on the other side of the step is the first moment of that response's half: for
+// the ADXL chain (1-sample average, [−1 9 9 −1]/16) 9/16·1/2 − 1/16·3/2 = 3/16 sample, for the
+// ICM chain (1-sample average, [1 2 1]/4) 5/16; the hold reconstruction moves it by less than
+// 1/16 with the chip's phase. The cycle on each side of a joint is judged against that share
+// of S over the 10 samples of the cycle, plus the resolution.
+constexpr double kArmStepLeak = (3.0 + 1.0) / 16.0 / 10.0;
+constexpr double kImuStepLeak = (5.0 + 1.0) / 16.0 / 10.0;
+// Smooth parts of the flight change a cycle-to-cycle difference by less than 0.003 m/s²
+// (gravity turning at 360 deg/s: g·ω³·dt³); the joints by 0.25 m/s² (dω × ρ) and more.
+constexpr double kStepThreshold = 0.05;
+
+using Rows = std::map<long long, std::vector<double>>;
+
+// The change of column c of the exact samples across the boundary after row `it` beyond the
+// mean change on either side (0 where it is not defined).
+double excess_change(const Rows& e, Rows::const_iterator it, int c) {
+  if (it == e.begin() || it == e.end()) return 0;
+  const auto prev = std::prev(it), next = std::next(it);
+  if (next == e.end() || std::next(next) == e.end()) return 0;
+  const double across = next->second[c] - it->second[c];
+  return across - 0.5 * ((it->second[c] - prev->second[c]) + (std::next(next)->second[c] - next->second[c]));
+}
+
+// The step of column c at the boundary after row `it`: a large excess change that is the
+// largest of its neighbours' (a step also shows, halved, at the boundaries on either side).
+double step_after(const Rows& e, Rows::const_iterator it, int c) {
+  const double s = std::fabs(excess_change(e, it, c));
+  if (s <= kStepThreshold) return 0;
+  const double before = it == e.begin() ? 0.0 : std::fabs(excess_change(e, std::prev(it), c));
+  const double after = std::fabs(excess_change(e, std::next(it), c));
+  return s >= before && s >= after ? s : 0.0;
+}
+
+// Every sample of the firmware's run through the device models (noise off, clocks off by up to
+// ±1 % and drifting, the default [sensors.devices]) against the exact interval averages of the
+// same flight: within one LSB of each chip (a cycle average of samples each within half an LSB,
+// plus sub-µs timing), and at the trajectory's joints within the filters' step leak.
 TEST(DevicePath, SamplesMatchExactSamplesWithinTheChipsResolution) {
   const fs::path exact = run("exact", {});
   const fs::path dev = run("devices", {"sensors.source=devices", "sensors.devices.noise=false"});
@@ -62,26 +109,35 @@ TEST(DevicePath, SamplesMatchExactSamplesWithinTheChipsResolution) {
   // Noise-free chips at rest give bit-identical readings, which the drivers rightly flag as
   // stuck; from the launch on (t = 10 s) the signals move and every cycle has its sample.
   ASSERT_GT(d.size(), 1950u);
-  // LSBs: gyro 2000 dps / 2^18 (20-bit FIFO), IMU accel 16 g / 2^18, ADXL355 8 g / 2^19.
-  const double gyro_lsb = 2000.0 * M_PI / 180.0 / 262144.0, acc_lsb = 16 * 9.80665 / 262144.0,
-               adxl_lsb = 8 * 9.80665 / 524288.0;
-  double worst[3] = {0, 0, 0};
+  double worst[3] = {0, 0, 0}, worst_joint[3] = {0, 0, 0};
+  int joint_cycles = 0;
   for (const auto& [t, row] : d) {
-    if (t <= 10010000) continue;  // the restart after the noise-free rest (flagged stuck, see above)
     const auto it = e.find(t);
     ASSERT_NE(it, e.end()) << "device sample at t = " << t << " us has no exact twin";
+    bool joint_row = false;
     for (int c = 1; c <= 15; ++c) {
-      const double diff = std::fabs(row[c] - it->second[c]);
       const int group = c <= 3 ? 0 : c <= 6 ? 1 : 2;
-      const double lsb = group == 0 ? gyro_lsb : group == 1 ? acc_lsb : adxl_lsb;
-      worst[group] = std::max(worst[group], diff / lsb);
+      const double lsb = group == 0 ? kGyroLsb : group == 1 ? kImuAccelLsb : kArmAccelLsb;
+      const double leak = group == 2 ? kArmStepLeak : kImuStepLeak;
+      // A step at either end of this row's interval.
+      const double step = std::max(step_after(e, it, c), it == e.begin() ? 0.0 : step_after(e, std::prev(it), c));
+      const double diff = std::fabs(row[c] - it->second[c]);
+      if (step > 0) {
+        joint_row = true;
+        EXPECT_LE(diff, leak * step + lsb) << "t = " << t << " us, column " << c << ", step " << step;
+        worst_joint[group] = std::max(worst_joint[group], (diff - lsb) / (leak * step));
+      } else {
+        EXPECT_LE(diff, lsb) << "t = " << t << " us, column " << c;
+        worst[group] = std::max(worst[group], diff / lsb);
+      }
     }
+    joint_cycles += joint_row;
   }
-  std::cout << "device vs exact samples, worst |difference| in LSB: gyro " << worst[0] << ", IMU accel "
-            << worst[1] << ", redundant " << worst[2] << "\n";
-  EXPECT_LT(worst[0], 1.0);
-  EXPECT_LT(worst[1] * acc_lsb, 0.01);   // m/s²
-  EXPECT_LT(worst[2] * adxl_lsb, 0.02);  // m/s²
+  std::cout << "device vs exact samples, worst |difference| in LSB: gyro " << worst[0] << ", IMU accel " << worst[1]
+            << ", redundant " << worst[2] << "; " << joint_cycles
+            << " cycles at joints, worst share of the step leak bound (beyond 1 LSB): gyro " << worst_joint[0]
+            << ", IMU accel " << worst_joint[1] << ", redundant " << worst_joint[2] << "\n";
+  EXPECT_EQ(joint_cycles, 4);  // the cycles on either side of 10 s and 20 s
 }
 
 TEST(DevicePath, RunIsAllocationFreeAndReplaysByteIdentical) {

@@ -24,10 +24,11 @@ Adxl35xModel::Adxl35xModel(const SimulatedClock& clock, Stimulus stimulus, const
       spec_(spec),
       osc_(spec.oscillator),
       chain_(kTaps),
+      integral_(0.0),
       int1_(clock, *this, spec.irq),
       rng_(spec.seed) {
   reset_registers();
-  last_tick_s_ = osc_.next_tick_s() - osc_.period_at(osc_.next_tick_s());
+  integral_ = RunningIntegral(osc_.next_tick_s() - osc_.period_at(osc_.next_tick_s()));
 }
 
 void Adxl35xModel::reset_registers() {
@@ -65,27 +66,31 @@ void Adxl35xModel::update_int1(double t_s) {
   int1_.drive(t_s, active_high ? active : !active);
 }
 
-void Adxl35xModel::run_until_us(hal::TimeUs t_us) {
-  const double t_s = static_cast<double>(t_us) * 1e-6;
-  while (osc_.next_tick_s() <= t_s) {
-    const double t1 = osc_.next_tick_s();
-    if (measuring()) make_sample(last_tick_s_, t1);
-    was_measuring_ = measuring();
-    last_tick_s_ = t1;
-    osc_.advance();
-  }
+DecimationChain::Values Adxl35xModel::input_g(double t_s) const {
+  const bool self_test = (regs_[kSelfTest] & 0x03) == 0x03;
+  const Eigen::Vector3d f = stimulus_(t_s) / kG;
+  DecimationChain::Values v{};
+  for (int k = 0; k < 3; ++k) v[k] = f[k] + (self_test ? st_scale_ * spec_.self_test_g[k] : 0.0);
+  return v;
 }
 
-void Adxl35xModel::make_sample(double t0_s, double t1_s) {
+void Adxl35xModel::run_until_us(hal::TimeUs t_us) {
+  const double t_s = static_cast<double>(t_us) * 1e-6;
+  auto input = [this](double t) { return input_g(t); };
+  while (osc_.next_tick_s() <= t_s) {
+    const double t1 = osc_.next_tick_s();
+    integral_.integrate_to(input, t1);
+    const DecimationChain::Values average = integral_.take();
+    if (measuring()) make_sample(average, t1);
+    was_measuring_ = measuring();
+    osc_.advance();
+  }
+  integral_.integrate_to(input, t_s);
+}
+
+void Adxl35xModel::make_sample(const DecimationChain::Values& input_average, double t1_s) {
   if (!was_measuring_) chain_.reset();
-  const bool self_test = (regs_[kSelfTest] & 0x03) == 0x03;
-  auto input = [&](double t) {
-    const Eigen::Vector3d f = stimulus_(t) / kG;
-    DecimationChain::Values v{};
-    for (int k = 0; k < 3; ++k) v[k] = f[k] + (self_test ? st_scale_ * spec_.self_test_g[k] : 0.0);
-    return v;
-  };
-  const DecimationChain::Values y = chain_.push(interval_average(input, t0_s, t1_s));
+  const DecimationChain::Values y = chain_.push(input_average);
   const double odr = 1.0 / osc_.spec().nominal_period_s;
   const double density =
       spec_.noise_density_g_rthz >= 0 ? spec_.noise_density_g_rthz : (spec_.adxl357 ? 80e-6 : 22.5e-6);

@@ -36,10 +36,11 @@ Icm42688Model::Icm42688Model(const SimulatedClock& clock, Stimulus stimulus, con
       spec_(spec),
       osc_(spec.oscillator),
       chain_(kTaps),
+      integral_(0.0),
       int1_(clock, *this, spec.irq),
       rng_(spec.seed) {
   reset_registers();
-  last_tick_s_ = osc_.next_tick_s() - osc_.period_at(osc_.next_tick_s());
+  integral_ = RunningIntegral(osc_.next_tick_s() - osc_.period_at(osc_.next_tick_s()));
 }
 
 void Icm42688Model::reset_registers() {
@@ -71,39 +72,43 @@ int Icm42688Model::fifo_level() const {
   return (banks_[0][kIntfConfig0] & 0x40) ? static_cast<int>(fifo_.size()) : fifo_bytes_;
 }
 
+DecimationChain::Values Icm42688Model::input(double t_s) const {
+  const std::uint8_t st = banks_[0][kSelfTestConfig];
+  Eigen::Vector3d w, f;
+  stimulus_(t_s, w, f);
+  DecimationChain::Values v{};
+  for (int k = 0; k < 3; ++k) {
+    // Self-test response at the chip's trim code: 2620/2^(3 − FS_SEL) · 1.01^(code − 1) LSB,
+    // i.e. 2620/131.072 dps and 2620/16384 g for code 1.
+    const double g_st =
+        (st & (1 << k)) ? st_scale_ * 2620.0 / 131.072 * std::pow(1.01, banks_[1][0x5F + k] - 1.0) : 0.0;
+    const double a_st = ((st & (8 << k)) && (st & 0x40))
+                            ? st_scale_ * 2620.0 / 16384.0 * std::pow(1.01, banks_[2][0x3B + k] - 1.0)
+                            : 0.0;
+    v[k] = w[k] * kDegPerRad + g_st;
+    v[3 + k] = f[k] / kG + a_st;
+  }
+  return v;
+}
+
 void Icm42688Model::run_until_us(hal::TimeUs t_us) {
   const double t_s = static_cast<double>(t_us) * 1e-6;
+  auto in = [this](double t) { return input(t); };
   while (osc_.next_tick_s() <= t_s) {
     const double t1 = osc_.next_tick_s();
-    if (sensors_on()) make_sample(last_tick_s_, t1);
+    integral_.integrate_to(in, t1);
+    const DecimationChain::Values average = integral_.take();
+    if (sensors_on()) make_sample(average, t1);
     was_on_ = sensors_on();
-    last_tick_s_ = t1;
     osc_.advance();
     ++ticks_;
   }
+  integral_.integrate_to(in, t_s);
 }
 
-void Icm42688Model::make_sample(double t0_s, double t1_s) {
+void Icm42688Model::make_sample(const DecimationChain::Values& input_average, double t1_s) {
   if (!was_on_) chain_.reset();
-  const std::uint8_t st = r0(kSelfTestConfig);
-  auto input = [&](double t) {
-    Eigen::Vector3d w, f;
-    stimulus_(t, w, f);
-    DecimationChain::Values v{};
-    for (int k = 0; k < 3; ++k) {
-      // Self-test response at the chip's trim code: 2620/2^(3 − FS_SEL) · 1.01^(code − 1) LSB,
-      // i.e. 2620/131.072 dps and 2620/16384 g for code 1.
-      const double g_st =
-          (st & (1 << k)) ? st_scale_ * 2620.0 / 131.072 * std::pow(1.01, banks_[1][0x5F + k] - 1.0) : 0.0;
-      const double a_st = ((st & (8 << k)) && (st & 0x40))
-                              ? st_scale_ * 2620.0 / 16384.0 * std::pow(1.01, banks_[2][0x3B + k] - 1.0)
-                              : 0.0;
-      v[k] = w[k] * kDegPerRad + g_st;
-      v[3 + k] = f[k] / kG + a_st;
-    }
-    return v;
-  };
-  DecimationChain::Values y = chain_.push(interval_average(input, t0_s, t1_s));
+  DecimationChain::Values y = chain_.push(input_average);
   const double odr = 1.0 / osc_.spec().nominal_period_s;
   std::normal_distribution<double> gyro_noise(0.0, spec_.gyro_noise_dps_rthz * std::sqrt(0.39 * odr));
   std::normal_distribution<double> accel_noise(0.0, spec_.accel_noise_g_rthz * std::sqrt(0.39 * odr));

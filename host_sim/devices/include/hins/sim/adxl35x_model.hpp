@@ -4,7 +4,9 @@
 // 96-entry FIFO with x markers, FIFO_SAMPLES watermark on INT1 (level, polarity INT_POL),
 // STATUS (DATA_RDY, FIFO_FULL, FIFO_OVR), 20-bit data, temperature, self-test. Its samples run
 // on its own imperfect oscillator through the decimation stand-in with the driver's delay; it
-// quantises to 20 bits and saturates at the range. It catches up lazily on every access.
+// quantises to 20 bits and saturates at the range. It catches up lazily on every access and
+// integrates its input at every catch-up, so its stimulus is only asked about times after the
+// last one (RunningIntegral).
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -59,7 +61,8 @@ class Adxl35xModel final : public hal::SpiDevice, public LazyDevice {
 
  private:
   void reset_registers();
-  void make_sample(double t0_s, double t1_s);
+  DecimationChain::Values input_g(double t_s) const;  // the filter's input: stimulus plus self-test
+  void make_sample(const DecimationChain::Values& input_average, double t1_s);
   void update_int1(double t_s);
   std::uint8_t read_register(std::uint8_t address);
   void write_register(std::uint8_t address, std::uint8_t value);
@@ -71,6 +74,7 @@ class Adxl35xModel final : public hal::SpiDevice, public LazyDevice {
   Adxl35xModelSpec spec_;
   ChipOscillator osc_;
   DecimationChain chain_;
+  RunningIntegral integral_;
   SimulatedIrqLine int1_;
   std::mt19937_64 rng_;
   std::array<std::uint8_t, 64> regs_{};
@@ -78,7 +82,6 @@ class Adxl35xModel final : public hal::SpiDevice, public LazyDevice {
   std::deque<std::array<std::uint8_t, 3>> fifo_;  // entries of 3 bytes
   int fifo_byte_ = 0;                             // bytes of the front entry already read
   std::array<int, 3> id_override_{-1, -1, -1};
-  double last_tick_s_ = 0;
   double st_scale_ = 1.0;
   bool absent_ = false, bus_broken_ = false, frozen_ = false, was_measuring_ = false;
   int fail_transfers_ = 0;

@@ -49,4 +49,37 @@ DecimationChain::Values interval_average(const F& f, double t0, double t1) {
   return out;
 }
 
+// The decimator's input integral over the current sample interval, accumulated whenever the
+// model catches up and not only at the sample's tick: a chip integrates continuously, and the
+// model must never evaluate its stimulus before the time it last caught up to. The truth
+// generator knows only its latest cycle; a sample interval straddling a cycle boundary
+// evaluated in one piece at its tick read the truth clamped at the boundary (up to 0.006 m/s²,
+// 38 LSB, on the arm chips at 360 deg/s, like a 40 µs timing error).
+class RunningIntegral {
+ public:
+  using Values = DecimationChain::Values;
+  explicit RunningIntegral(double t_s) : start_s_(t_s), to_s_(t_s) {}
+  // Integrates f from where the last call stopped up to t_s (nothing if t_s is not later).
+  template <class F>
+  void integrate_to(const F& f, double t_s) {
+    if (t_s <= to_s_) return;
+    const Values avg = interval_average(f, to_s_, t_s);
+    for (int k = 0; k < DecimationChain::kMaxAxes; ++k) sum_[k] += avg[k] * (t_s - to_s_);
+    to_s_ = t_s;
+  }
+  // The average since the last take (the sample interval ending where integration stopped);
+  // the next interval starts there.
+  Values take() {
+    Values avg{};
+    for (int k = 0; k < DecimationChain::kMaxAxes; ++k) avg[k] = sum_[k] / (to_s_ - start_s_);
+    sum_ = {};
+    start_s_ = to_s_;
+    return avg;
+  }
+
+ private:
+  double start_s_, to_s_;
+  Values sum_{};
+};
+
 }  // namespace hins::sim

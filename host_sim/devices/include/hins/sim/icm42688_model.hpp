@@ -5,7 +5,8 @@
 // 16-byte (16-bit) or 20-byte (20-bit) packets, FIFO_LOST_PKT, the watermark interrupt on INT1
 // as a pulse (8 or 100 µs, polarity from INT_CONFIG), INT_STATUS, data and temperature
 // registers, self-test with factory trim codes. Samples run on the chip's own oscillator through
-// the decimation stand-in with the driver's delay; quantised and saturated like the chip.
+// the decimation stand-in with the driver's delay; quantised and saturated like the chip. Its
+// input is integrated at every catch-up (RunningIntegral), never asked about the past.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -60,7 +61,8 @@ class Icm42688Model final : public hal::SpiDevice, public LazyDevice {
 
  private:
   void reset_registers();
-  void make_sample(double t0_s, double t1_s);
+  DecimationChain::Values input(double t_s) const;  // the filter's input (dps, g), self-test included
+  void make_sample(const DecimationChain::Values& input_average, double t1_s);
   void push_packet(double t_s, const std::array<double, 6>& y);
   std::uint8_t read_register(std::uint8_t address);
   void write_register(std::uint8_t address, std::uint8_t value);
@@ -73,6 +75,7 @@ class Icm42688Model final : public hal::SpiDevice, public LazyDevice {
   Icm42688ModelSpec spec_;
   ChipOscillator osc_;
   DecimationChain chain_;
+  RunningIntegral integral_;
   SimulatedIrqLine int1_;
   std::mt19937_64 rng_;
   std::array<std::array<std::uint8_t, 128>, 5> banks_{};
@@ -83,7 +86,6 @@ class Icm42688Model final : public hal::SpiDevice, public LazyDevice {
   std::array<std::int16_t, 7> data_{};  // temperature, accel x,y,z, gyro x,y,z (16-bit registers)
   std::uint8_t int_status_ = 0;
   std::uint8_t who_am_i_ = 0x47;
-  double last_tick_s_ = 0;
   double st_scale_ = 1.0;
   std::uint64_t ticks_ = 0;
   bool absent_ = false, bus_broken_ = false, frozen_ = false, was_on_ = false;

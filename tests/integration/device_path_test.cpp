@@ -17,14 +17,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../drivers/chip_lsb.hpp"
 #include "hins/sim/commands.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::map<long long, std::vector<double>> read_rows(const fs::path& csv) {
-  std::map<long long, std::vector<double>> rows;
+using Rows = std::map<long long, std::vector<double>>;  // by t in µs
+
+Rows read_rows(const fs::path& csv) {
+  Rows rows;
   std::ifstream in(csv);
   std::string line;
   while (std::getline(in, line)) {
@@ -53,14 +56,6 @@ fs::path run(const std::string& name, std::vector<std::string> sets) {
   return out;
 }
 
-// LSB of each chip at the board's settings (docs/board.md): ICM-42688-P 20-bit FIFO packets,
-// 19-bit gyro at ±2000 dps (131.072 LSB/dps) and 18-bit accelerometer at ±16 g (8192 LSB/g);
-// ADXL355 at ±8 g, 64000 LSB/g.
-constexpr double kG = 9.80665;
-constexpr double kGyroLsb = M_PI / 180.0 / 131.072;  // rad/s
-constexpr double kImuAccelLsb = kG / 8192.0;        // m/s²
-constexpr double kArmAccelLsb = kG / 64000.0;       // m/s²
-
 // Where trajectory segments join (the launch at 10 s, the end of the spin-up at 20 s) the
 // truth's specific force or angular acceleration steps: infinite jerk, which no band-limited
 // chip passes. A chip's filter spreads a step S over its impulse response, and the share of it
@@ -74,8 +69,6 @@ constexpr double kImuStepLeak = (5.0 + 1.0) / 16.0 / 10.0;
 // Smooth parts of the flight change a cycle-to-cycle difference by less than 0.003 m/s²
 // (gravity turning at 360 deg/s: g·ω³·dt³); the joints by 0.25 m/s² (dω × ρ) and more.
 constexpr double kStepThreshold = 0.05;
-
-using Rows = std::map<long long, std::vector<double>>;
 
 // The change of column c of the exact samples across the boundary after row `it` beyond the
 // mean change on either side (0 where it is not defined).
@@ -100,7 +93,8 @@ double step_after(const Rows& e, Rows::const_iterator it, int c) {
 // Every sample of the firmware's run through the device models (noise off, clocks off by up to
 // ±1 % and drifting, the default [sensors.devices]) against the exact interval averages of the
 // same flight: within one LSB of each chip (a cycle average of samples each within half an LSB,
-// plus sub-µs timing), and at the trajectory's joints within the filters' step leak.
+// plus sub-µs timing), and at the trajectory's joints within the filters' step leak. One LSB
+// (tests/drivers/chip_lsb.hpp): gyro 0.0076 dps, IMU accel 1.2e-3 m/s², ADXL355 1.5e-4 m/s².
 TEST(DevicePath, SamplesMatchExactSamplesWithinTheChipsResolution) {
   const fs::path exact = run("exact", {});
   const fs::path dev = run("devices", {"sensors.source=devices", "sensors.devices.noise=false"});
@@ -117,15 +111,18 @@ TEST(DevicePath, SamplesMatchExactSamplesWithinTheChipsResolution) {
     bool joint_row = false;
     for (int c = 1; c <= 15; ++c) {
       const int group = c <= 3 ? 0 : c <= 6 ? 1 : 2;
-      const double lsb = group == 0 ? kGyroLsb : group == 1 ? kImuAccelLsb : kArmAccelLsb;
+      const double lsb = group == 0   ? hins::test::kGyroLsb_radps
+                         : group == 1 ? hins::test::kImuAccelLsb_mps2
+                                      : hins::test::kArmAccelLsb_mps2;
       const double leak = group == 2 ? kArmStepLeak : kImuStepLeak;
       // A step at either end of this row's interval.
       const double step = std::max(step_after(e, it, c), it == e.begin() ? 0.0 : step_after(e, std::prev(it), c));
       const double diff = std::fabs(row[c] - it->second[c]);
       if (step > 0) {
         joint_row = true;
-        EXPECT_LE(diff, leak * step + lsb) << "t = " << t << " us, column " << c << ", step " << step;
-        worst_joint[group] = std::max(worst_joint[group], (diff - lsb) / (leak * step));
+        const double bound = leak * step + lsb;
+        EXPECT_LE(diff, bound) << "t = " << t << " us, column " << c << ", step " << step;
+        worst_joint[group] = std::max(worst_joint[group], diff / bound);
       } else {
         EXPECT_LE(diff, lsb) << "t = " << t << " us, column " << c;
         worst[group] = std::max(worst[group], diff / lsb);
@@ -135,7 +132,7 @@ TEST(DevicePath, SamplesMatchExactSamplesWithinTheChipsResolution) {
   }
   std::cout << "device vs exact samples, worst |difference| in LSB: gyro " << worst[0] << ", IMU accel " << worst[1]
             << ", redundant " << worst[2] << "; " << joint_cycles
-            << " cycles at joints, worst share of the step leak bound (beyond 1 LSB): gyro " << worst_joint[0]
+            << " cycles at joints, worst share of their bound: gyro " << worst_joint[0]
             << ", IMU accel " << worst_joint[1] << ", redundant " << worst_joint[2] << "\n";
   EXPECT_EQ(joint_cycles, 4);  // the cycles on either side of 10 s and 20 s
 }

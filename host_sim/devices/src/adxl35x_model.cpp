@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hins/drivers/adxl35x.hpp"
+
 namespace hins::sim {
 
 namespace {
@@ -14,8 +16,11 @@ constexpr std::uint8_t kStatus = 0x04, kFifoEntries = 0x05, kTemp2 = 0x06, kTemp
                        kZData1 = 0x10, kFifoData = 0x11, kFilter = 0x28, kFifoSamples = 0x29, kIntMap = 0x2A,
                        kRange = 0x2C, kPowerCtl = 0x2D, kSelfTest = 0x2E, kReset = 0x2F;
 constexpr int kFifoCapacity = 96;
-// Decimation stand-in with a flat pass band (half-band [−1 9 9 −1]/16): 2.0 samples of delay.
-const std::vector<double> kTaps = {-1.0 / 16, 9.0 / 16, 9.0 / 16, -1.0 / 16};
+// Decimation stand-in with a flat pass band (half-band [−1 9 9 −1]/16): 2.0 samples of delay,
+// the number the driver compensates (one source: the driver's constant, checked here).
+constexpr std::array<double, 4> kTaps = {-1.0 / 16, 9.0 / 16, 9.0 / 16, -1.0 / 16};
+static_assert(0.5 + 0.5 * (kTaps.size() - 1) == drivers::Adxl35x::kGroupDelaySamples,
+              "the ADXL35x model's filter delay must be the one the driver compensates");
 }  // namespace
 
 Adxl35xModel::Adxl35xModel(const SimulatedClock& clock, Stimulus stimulus, const Adxl35xModelSpec& spec)
@@ -23,7 +28,7 @@ Adxl35xModel::Adxl35xModel(const SimulatedClock& clock, Stimulus stimulus, const
       stimulus_(std::move(stimulus)),
       spec_(spec),
       osc_(spec.oscillator),
-      chain_(kTaps),
+      chain_({kTaps.begin(), kTaps.end()}),
       integral_(0.0),
       int1_(clock, *this, spec.irq),
       rng_(spec.seed) {

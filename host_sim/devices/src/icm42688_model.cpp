@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hins/drivers/icm42688.hpp"
+
 namespace hins::sim {
 
 namespace {
@@ -17,8 +19,11 @@ constexpr std::uint8_t kDeviceConfig = 0x11, kIntConfig = 0x14, kFifoConfig = 0x
                        kIntConfig1 = 0x64, kIntSource0 = 0x65, kFifoLostPkt0 = 0x6C, kFifoLostPkt1 = 0x6D,
                        kSelfTestConfig = 0x70, kWhoAmI = 0x75, kBankSel = 0x76;
 constexpr int kFifoCapacityBytes = 2048;
-// Decimation stand-in ([1 2 1]/4 after the interval average): 1.5 samples of delay.
-const std::vector<double> kTaps = {0.25, 0.5, 0.25};
+// Decimation stand-in ([1 2 1]/4 after the interval average): 1.5 samples of delay, the
+// number the driver compensates (one source: the driver's constant, checked here).
+constexpr std::array<double, 3> kTaps = {0.25, 0.5, 0.25};
+static_assert(0.5 + 0.5 * (kTaps.size() - 1) == drivers::Icm42688::kGroupDelaySamples,
+              "the ICM-42688-P model's filter delay must be the one the driver compensates");
 
 double odr_hz(std::uint8_t code) {
   constexpr double kOdr[16] = {1000, 32000, 16000, 8000, 4000, 2000,  1000,   200,
@@ -35,7 +40,7 @@ Icm42688Model::Icm42688Model(const SimulatedClock& clock, Stimulus stimulus, con
       stimulus_(std::move(stimulus)),
       spec_(spec),
       osc_(spec.oscillator),
-      chain_(kTaps),
+      chain_({kTaps.begin(), kTaps.end()}),
       integral_(0.0),
       int1_(clock, *this, spec.irq),
       rng_(spec.seed) {

@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "../../drivers/board_rig.hpp"
+#include "../../drivers/chip_lsb.hpp"
 #include "hins/sim/analytic_motion.hpp"
 #include "hins/sim/exact_cycle_sample.hpp"
 
@@ -20,11 +21,11 @@ namespace rb = hins::drivers::reference_board;
 namespace sim = hins::sim;
 using hins::sensing::CycleSample;
 
+using hins::test::kArmAccelLsb_mps2;
+using hins::test::kGyroLsb_radps;
+using hins::test::kImuAccelLsb_mps2;
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kG = 9.80665;
-constexpr double kGyroLsb = 1.0 / 131.072 * kPi / 180.0;  // ICM-42688-P 19-bit FIFO gyro, rad/s
-constexpr double kImuAccelLsb = kG / 8192.0;              // ICM-42688-P 18-bit FIFO accel, m/s²
-constexpr double kArmAccelLsb = kG / 64000.0;             // ADXL355 at ±8 g, m/s²
+constexpr double kG = hins::test::kStandardGravity;
 
 // Catches each model up in uneven steps (ticks, drains, odd µs) and checks every stimulus call.
 TEST(ChipModelStimulus, IsNeverAskedAboutATimeBeforeTheLastCatchUp) {
@@ -101,10 +102,10 @@ TEST(ChipModelStimulus, AMotionKnownOneCycleAtATimeGivesTheSamplesOfTheWholeMoti
     ASSERT_EQ(ok_a, ok_b);
     if (k < 6 || !ok_a) continue;  // the sample clocks lock
     for (int j = 0; j < 3; ++j) {
-      worst_gyro = std::max(worst_gyro, std::abs(a.gyro_radps[j] - b.gyro_radps[j]) / kGyroLsb);
-      worst_acc = std::max(worst_acc, std::abs(a.acc_mps2[j] - b.acc_mps2[j]) / kImuAccelLsb);
+      worst_gyro = std::max(worst_gyro, std::abs(a.gyro_radps[j] - b.gyro_radps[j]) / kGyroLsb_radps);
+      worst_acc = std::max(worst_acc, std::abs(a.acc_mps2[j] - b.acc_mps2[j]) / kImuAccelLsb_mps2);
     }
-    for (int i = 0; i < 9; ++i) worst_arm = std::max(worst_arm, std::abs(a.a_mps2[i] - b.a_mps2[i]) / kArmAccelLsb);
+    for (int i = 0; i < 9; ++i) worst_arm = std::max(worst_arm, std::abs(a.a_mps2[i] - b.a_mps2[i]) / kArmAccelLsb_mps2);
   }
   std::printf("[ cycle  ] one cycle of truth at a time vs all of it, worst in LSB: gyro %.3f, IMU accel %.3f, "
               "a1..a9 %.3f\n", worst_gyro, worst_acc, worst_arm);

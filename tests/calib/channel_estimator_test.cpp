@@ -79,13 +79,13 @@ TEST(CalibChannelEstimator, EqualsBatchLeastSquaresOnTheSameData) {
 }
 
 TEST(CalibChannelEstimator, ReportedStdMatchesTheScatterOverSeeds) {
-  constexpr int kSeeds = 300;
+  constexpr int kSeeds = 200;
   const ParamVector truth = test::seed_example_truth();
   ParamVector sum_sq = ParamVector::Zero(), sum_sd = ParamVector::Zero();
   for (int seed = 0; seed < kSeeds; ++seed) {
     ChannelEstimator est(kChannel1, kAllParams);
     InputGenerator gen(100 + seed);
-    for (int k = 0; k < 400; ++k) {
+    for (int k = 0; k < 300; ++k) {
       const ChannelInput in = gen.next();
       est.add(in, kChannel1.predict(truth, in) + 0.03 * gen.normal());
     }

@@ -80,30 +80,35 @@ std::uint32_t text_checksum(const std::string& text) {
 }
 
 std::string triad_comment(const calib::ModuleCalibration& c, int first, const char* name) {
-  // The triad as TriadErrors (out = diag(1 + sf)(I + M)·in + b): the form the scenario files'
-  // sensors.gyro / sensors.accel take; its antisymmetric part is the triad's rotation from the
-  // module frame.
-  Eigen::Matrix3d rows;
-  Eigen::Vector3d sf;
-  for (int i = 0; i < 3; ++i) {
-    const calib::ParamVector& x = c.channels[first + i].value;
-    const calib::TiltedAxis t = calib::tilted_axis(Eigen::Vector3d::Unit(i), calib::axis_tilt_frame(Eigen::Vector3d::Unit(i)),
-                                                   x[calib::kDlambda], x[calib::kDmu]);
-    const Eigen::Vector3d v = (1 + x[calib::kScale]) * t.e;
-    sf[i] = v[i] - 1;
-    rows.row(i) = v.transpose() / v[i];
-  }
-  const Eigen::Matrix3d M = rows - Eigen::Matrix3d::Identity();
-  const Eigen::Vector3d rotation(0.5 * (M(1, 2) - M(2, 1)), 0.5 * (M(2, 0) - M(0, 2)), 0.5 * (M(0, 1) - M(1, 0)));
+  const TriadForm t = triad_form(c, first);
+  const Eigen::Matrix3d& M = t.misalignment;
   std::ostringstream s;
-  s << "# " << name << " triad: scale_factor_ppm = " << vec(sf * 1e6) << ", misalignment_rad = ["
+  s << "# " << name << " triad: scale_factor_ppm = " << vec(t.scale_factor * 1e6) << ", misalignment_rad = ["
     << format_number(M(0, 1)) << ", " << format_number(M(0, 2)) << ", " << format_number(M(1, 0)) << ", "
     << format_number(M(1, 2)) << ", " << format_number(M(2, 0)) << ", " << format_number(M(2, 1))
-    << "], rotation from the module frame (deg) = " << vec(rotation / kDeg) << "\n";
+    << "], rotation from the module frame (deg) = " << vec(t.rotation_rad / kDeg) << "\n";
   return s.str();
 }
 
 }  // namespace
+
+TriadForm triad_form(const calib::ModuleCalibration& c, int first) {
+  TriadForm t;
+  Eigen::Matrix3d rows;
+  for (int i = 0; i < 3; ++i) {
+    const calib::ParamVector& x = c.channels[first + i].value;
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(i);
+    const Eigen::Vector3d v =
+        (1 + x[calib::kScale]) * calib::tilted_axis(e, calib::axis_tilt_frame(e), x[calib::kDlambda], x[calib::kDmu]).e;
+    t.scale_factor[i] = v[i] - 1;
+    rows.row(i) = v.transpose() / v[i];
+  }
+  t.misalignment = rows - Eigen::Matrix3d::Identity();
+  for (int i = 0; i < 3; ++i) t.misalignment(i, i) = 0;
+  const Eigen::Matrix3d& M = t.misalignment;
+  t.rotation_rad = Eigen::Vector3d(0.5 * (M(1, 2) - M(2, 1)), 0.5 * (M(2, 0) - M(0, 2)), 0.5 * (M(0, 1) - M(1, 0)));
+  return t;
+}
 
 std::string utc_now_iso8601() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());

@@ -68,7 +68,7 @@ CalibrationOutcome calibrate_records(const TurntableSetup& setup, const std::vec
     cal->solve(status);
     for (int c = 0; c < cal->channel_count(); ++c) {
       const calib::ChannelEstimator& ch = cal->channel(c);
-      if (ch.weakest_param() >= 0 || ch.samples() <= 8) continue;
+      if (ch.weakest_param() >= 0 || ch.samples() <= calib::kParamCount) continue;  // not solved yet
       out.history.push_back({t, c, ch.estimate(), ch.stddev()});
     }
   };

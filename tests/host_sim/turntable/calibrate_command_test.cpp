@@ -70,7 +70,7 @@ TEST(TurntableCommand, RefusesAProgramThatCannotSeeAndBadArguments) {
     std::vector<std::string> args;
     std::string expected;
   } cases[] = {
-      {{"--program", "single-axis", "--out", out}, "program 'single-axis' cannot see"},
+      {{"--program", "single-axis", "--duration", "10", "--out", out}, "program 'single-axis' cannot see"},
       {{"--program", "seed-simple"}, "calibrate: --out DIR is missing"},
       {{"--out", out}, "calibrate: give exactly one --program NAME|FILE"},
       {{"--program", "seed-simple", "--out", out, "--seed", "x"}, "--seed x: expected a non-negative integer"},

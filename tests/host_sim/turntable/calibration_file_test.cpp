@@ -117,3 +117,35 @@ TEST(TurntableCalibrationFile, RefusesMalformedFilesWithOneLine) {
 
 }  // namespace
 }  // namespace hins::sim
+
+namespace hins::sim {
+namespace {
+
+TEST(TurntableCalibrationFile, TriadFormIsTheSimulatedTriadsErrors) {
+  // The IMU channels' truth converted back to out = diag(1 + sf)(I + M)·in: the drawn triad.
+  const TurntableSetup s = test::program_setup("seed-simple", {});
+  TurntableSimulator sim(s);
+  for (const auto& [first, truth] : {std::pair{calib::kFirstGyro, &sim.true_gyro_errors()},
+                                     std::pair{calib::kFirstImuAccel, &sim.true_accel_errors()}}) {
+    const TriadForm t = triad_form(sim.truth(), first);
+    EXPECT_LT((t.scale_factor - truth->scale_factor).norm(), 1e-15);
+    EXPECT_LT((t.misalignment - truth->misalignment).norm(), 1e-15);
+    EXPECT_GT(truth->misalignment.norm(), 1e-4);
+  }
+  // A rigid small rotation θ of the triad: M = −[θ]×, and the rotation is θ.
+  calib::ModuleCalibration c;
+  const Eigen::Vector3d theta(1e-3, -2e-3, 3e-3);
+  Eigen::Matrix3d R;
+  R << 1, theta.z(), -theta.y(), -theta.z(), 1, theta.x(), theta.y(), -theta.x(), 1;  // I − [θ]×
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d v = R.row(i).transpose();
+    const calib::AxisTiltFrame f = calib::axis_tilt_frame(Eigen::Vector3d::Unit(i));
+    c.channels[calib::kFirstGyro + i].value[calib::kDlambda] = std::asin(-v.normalized().dot(f.u));
+    c.channels[calib::kFirstGyro + i].value[calib::kDmu] = std::atan2(v.dot(f.w), v[i]);
+    c.channels[calib::kFirstGyro + i].value[calib::kScale] = v.norm() - 1;
+  }
+  EXPECT_LT((triad_form(c, calib::kFirstGyro).rotation_rad - theta).norm(), 1e-15);
+}
+
+}  // namespace
+}  // namespace hins::sim

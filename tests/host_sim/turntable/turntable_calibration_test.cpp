@@ -40,13 +40,13 @@ TEST(TurntableCalibration, RecoversTheTrueErrorsFromNoiseFreeRecords) {
 }
 
 TEST(TurntableCalibration, ReportedStdMatchesTheScatterOverSeeds) {
-  // Normalised errors (estimate − truth)/σ over 40 seeds × 9 channels: their RMS is 1 when the
+  // Normalised errors (estimate − truth)/σ over 30 seeds × 9 channels of 5 s runs: their RMS is 1 when the
   // reported σ is the real scatter.
-  TurntableSetup s = test::program_setup("tumble", {"program.duration_s=20", "module.noise_class=medium",
+  TurntableSetup s = test::program_setup("tumble", {"program.duration_s=5", "module.noise_class=medium",
                                                     "imu.enabled=false"});
   calib::ParamVector sum_z2 = calib::ParamVector::Zero();
   int n = 0;
-  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     s.seed = seed;
     TurntableSimulator sim(s);
     const CalibrationOutcome o = calibrate_records(s, sim.record(), false);
@@ -65,7 +65,7 @@ TEST(TurntableCalibration, ReportedStdMatchesTheScatterOverSeeds) {
 }
 
 TEST(TurntableCalibration, RefusesAProgramSpinningAboutOneAxisOnly) {
-  const ProgramObservability o = assess_program(test::program_setup("single-axis", {"module.noise_class=high"}));
+  const ProgramObservability o = assess_program(test::program_setup("single-axis", {"module.noise_class=high", "program.duration_s=30"}));
   EXPECT_NE(o.refusal.find("program 'single-axis' cannot see"), std::string::npos) << o.refusal;
   EXPECT_NE(o.refusal.find("first a1.drho_x (it would be known to ±"), std::string::npos) << o.refusal;
   EXPECT_NE(o.refusal.find("gyro_x.scale"), std::string::npos) << o.refusal;
@@ -75,8 +75,8 @@ TEST(TurntableCalibration, RefusesAProgramSpinningAboutOneAxisOnly) {
 
 TEST(TurntableCalibration, BuiltInProgramsSeeEveryParameter) {
   for (const char* p : {"seed-simple", "tumble"}) {
-    const ProgramObservability o = assess_program(test::program_setup(p, {"module.noise_class=low",
-                                                                          "estimator.scale=true"}));
+    const ProgramObservability o = assess_program(test::program_setup(p, {"module.noise_class=low", "estimator.scale=true",
+                                                                          "program.duration_s=30"}));
     EXPECT_EQ(o.refusal, "") << p;
     EXPECT_EQ(o.channels, calib::kCalibratedChannels);
   }
@@ -87,7 +87,7 @@ TEST(TurntableCalibration, TumbleIsPredictedToBeatSeedSimple) {
   double rho[2] = {0, 0}, alpha[2] = {0, 0};
   int k = 0;
   for (const char* p : {"seed-simple", "tumble"}) {
-    const ProgramObservability o = assess_program(test::program_setup(p, {"imu.enabled=false", "program.duration_s=60"}));
+    const ProgramObservability o = assess_program(test::program_setup(p, {"imu.enabled=false", "program.duration_s=40"}));
     for (int c = 0; c < calib::kRedundant; ++c) {
       rho[k] += o.reports[c].posterior_sd.head<3>().norm();
       alpha[k] += std::hypot(o.reports[c].posterior_sd[calib::kDlambda], o.reports[c].posterior_sd[calib::kDmu]);

@@ -37,12 +37,12 @@ TEST(TurntableSimulator, ErrorFreeOutputsAreEquation1OfTheTrueGeometryOverTheInt
 }
 
 TEST(TurntableSimulator, EncodersReadTheProgramWithTheirErrors) {
-  TurntableSetup s = test::program_setup("seed-simple", {"table.encoder.angle_scale_ppm=[10, -20, 30]",
+  TurntableSetup s = test::program_setup("seed-simple", {"program.duration_s=13", "table.encoder.angle_scale_ppm=[10, -20, 30]",
                                                          "table.encoder.angle_zero_deg=[0.01, 0.02, -0.03]",
                                                          "table.encoder.rate_scale_ppm=[100, 0, 0]"});
   TurntableSimulator sim(s);
   const std::vector<TurntableRecord> rec = sim.record();
-  ASSERT_EQ(rec.size(), 20001u);
+  ASSERT_EQ(rec.size(), 1301u);
   const TurntableRecord& r = rec[1234];
   EXPECT_DOUBLE_EQ(r.t_s, 12.34);
   const calib::TableMotion m = s.program.at(r.t_s);

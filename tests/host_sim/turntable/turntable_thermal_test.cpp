@@ -11,7 +11,7 @@ namespace {
 
 // A 10 K warm-up during a noise-free calibration, the arms of aluminium (23e-6/K).
 TurntableSetup warming(std::vector<std::string> sets) {
-  sets.insert(sets.end(), {"program.duration_s=60", "imu.enabled=false", "temperature.warmup_c=10",
+  sets.insert(sets.end(), {"program.duration_s=30", "imu.enabled=false", "temperature.warmup_c=10",
                            "temperature.warmup_tau_s=20"});
   TurntableSetup s = test::program_setup("tumble", sets);
   test::without_noise(s);
@@ -22,7 +22,7 @@ TEST(TurntableThermal, AluminiumArmGrowsNineMicrometresPerKelvinAtFortyCentimetr
   const TurntableSetup s = warming({});
   EXPECT_NEAR(s.module.expansion_per_k * 0.4, 9.2e-6, 1e-7);
   // What an unmodelled expansion leaves: the placements come out as a mean over the warm-up,
-  // ≈ 9.2 µm/K × (mean ΔT ≈ 6.7 K) ≈ 60 µm too long along each arm.
+  // ≈ 9.2 µm/K × (mean ΔT ≈ 4.8 K) ≈ 44 µm too long along each arm.
   TurntableSetup blind = warming({"estimator.expansion_per_k=0"});
   TurntableSimulator sim(blind);
   const CalibrationOutcome o = calibrate_records(blind, sim.record(), false);
@@ -59,7 +59,7 @@ TEST(TurntableThermal, RecoversABiasTemperatureCoefficient) {
 
 TEST(TurntableThermal, ACoefficientNeedsTheTemperatureToChange) {
   const ProgramObservability o =
-      assess_program(test::program_setup("tumble", {"estimator.temp_coeff=true", "imu.enabled=false"}));
+      assess_program(test::program_setup("tumble", {"estimator.temp_coeff=true", "imu.enabled=false", "program.duration_s=20"}));
   EXPECT_NE(o.refusal.find("a1.temp_coeff"), std::string::npos) << o.refusal;
 }
 

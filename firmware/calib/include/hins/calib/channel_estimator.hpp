@@ -31,7 +31,6 @@ class ChannelEstimator {
   // updates the standard deviations. On failure the estimate is left as it was.
   SolveStatus solve(int max_iterations = 10);
 
-  const ChannelModel& model() const { return model_; }
   ParamMask estimated() const { return estimated_; }
   std::int64_t samples() const { return samples_; }
   const ParamVector& estimate() const { return x_; }

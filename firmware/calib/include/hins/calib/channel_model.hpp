@@ -62,10 +62,6 @@ class ChannelModel {
     return coefficients(x).dot(regressor(in));
   }
 
-  const Eigen::Vector3d& rho_b_m() const { return rho_b_m_; }
-  const Eigen::Vector3d& e_b() const { return e_b_; }
-  double expansion_per_k() const { return expansion_per_k_; }
-
  private:
   Eigen::Vector3d rho_b_m_;
   Eigen::Vector3d e_b_;

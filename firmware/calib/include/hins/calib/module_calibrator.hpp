@@ -59,7 +59,6 @@ class ModuleCalibrator {
   int channel_count() const { return config_.imu ? kCalibratedChannels : kRedundant; }
   const ChannelEstimator& channel(int c) const { return channels_[c]; }
   bool is_gyro(int c) const { return c >= kFirstGyro && c < kFirstImuAccel; }
-  const ModuleCalibratorConfig& config() const { return config_; }
 
   // Channel c's report at the nominal values for its noise per sample noise_sd and the prior
   // of its kind. Fed with a program's noise-free samples, it is the program's report.

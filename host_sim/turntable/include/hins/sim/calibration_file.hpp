@@ -40,4 +40,15 @@ struct CalibrationFile {
 
 CalibrationFile read_calibration_file(const std::filesystem::path& file, const CalibrationExpectations& expect = {});
 
+// An IMU triad's channels (first = calib::kFirstGyro or calib::kFirstImuAccel) in the form of
+// TriadErrors, out = diag(1 + sf)·(I + M)·in + b: what the scenario files' sensors.gyro /
+// sensors.accel take. rotation_rad: the triad's small rotation from the module frame, the
+// antisymmetric part of M (M ≈ −[rotation]× for a rigidly turned triad).
+struct TriadForm {
+  Eigen::Vector3d scale_factor;
+  Eigen::Matrix3d misalignment;  // zero diagonal
+  Eigen::Vector3d rotation_rad;
+};
+TriadForm triad_form(const calib::ModuleCalibration& c, int first_channel);
+
 }  // namespace hins::sim

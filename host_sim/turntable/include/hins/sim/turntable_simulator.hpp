@@ -35,6 +35,8 @@ class TurntableSimulator {
   // True parameters of every channel at T_ref (sd = 0, estimated = all), sealed.
   const calib::ModuleCalibration& truth() const { return truth_; }
   const RedundantGeometry& true_geometry() const { return block_.true_geometry(); }
+  const TriadErrors& true_gyro_errors() const { return gyro_errors_; }
+  const TriadErrors& true_accel_errors() const { return accel_errors_; }
 
  private:
   TurntableSetup setup_;

@@ -12,4 +12,5 @@ add_library(hins_sim_sensors STATIC
   src/sensor_suite.cpp
   src/triad_errors.cpp)
 target_include_directories(hins_sim_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hins_sim_sensors PUBLIC hins_sensing hins_sim_truth Eigen3::Eigen)
+# hins_calib: the axis-tilt convention (calib/axis_tilt.hpp), one for the simulation and the estimator.
+target_link_libraries(hins_sim_sensors PUBLIC hins_sensing hins_sim_truth hins_calib Eigen3::Eigen)

@@ -7,19 +7,46 @@
 namespace hins::calib {
 namespace {
 
-TEST(CalibAxisTilt, IsTheAngleConventionOfTheSimulatedGeometry) {
-  // The estimator's tilts must be the same angles host_sim draws (perturbed_axis), or a
-  // recovered "truth" would be a convention, not a calibration.
-  const sim::RedundantGeometry g = sim::seed_nominal_geometry(0.4);
-  const double angles[][2] = {{0, 0}, {5e-4, 2e-4}, {-3e-3, 1e-2}, {0.05, -0.08}};
-  for (const sim::RedundantChannel& ch : g.channels) {
-    const sim::AxisErrorFrame host = sim::axis_error_frame(ch.e_b);
-    const AxisTiltFrame ours = axis_tilt_frame(ch.e_b);
-    EXPECT_EQ(ours.u, host.u);
-    EXPECT_EQ(ours.w, host.w);
-    for (const auto& a : angles)
-      EXPECT_LT((tilted_axis(ch.e_b, ours, a[0], a[1]).e - sim::perturbed_axis(ch.e_b, a[0], a[1])).norm(), 1e-16);
+TEST(CalibAxisTilt, FrameMatchesGeometryJsonForEveryChannelAxis) {
+  // axis_frame_u / axis_frame_w of independent-seedlike-120s/geometry.json, channels 1..9: the
+  // simulation draws its tilts in this frame too (host_sim's perturbed), so a recovered "truth"
+  // is a calibration, not a convention.
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(), z = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d e[9] = {x, y, z, -x, -y, -z, y, z, x};
+  const Eigen::Vector3d u[9] = {y, z, x, y, z, x, z, x, y};
+  const Eigen::Vector3d w[9] = {z, x, y, -z, -x, -y, x, y, z};
+  for (int i = 0; i < 9; ++i) {
+    const AxisTiltFrame f = axis_tilt_frame(e[i]);
+    EXPECT_EQ(f.u, u[i]) << "channel " << i + 1;
+    EXPECT_EQ(f.w, w[i]) << "channel " << i + 1;
   }
+}
+
+TEST(CalibAxisTilt, FrameIsOrthonormalForAnAxisOffTheBodyAxes) {
+  const Eigen::Vector3d e = Eigen::Vector3d(0.3, -0.8, 0.5).normalized();
+  const AxisTiltFrame f = axis_tilt_frame(e);
+  EXPECT_NEAR(f.u.dot(e), 0.0, 1e-15);
+  EXPECT_NEAR(f.u.norm(), 1.0, 1e-15);
+  EXPECT_LT((f.w - e.cross(f.u)).norm(), 1e-15);
+}
+
+TEST(CalibAxisTilt, FollowsTheGeometryJsonAngleConvention) {
+  // e* = sin(l)cos(m) e + cos(l) u + sin(l)sin(m) w, l = π/2 + 0.01, m = 0.02, for e = +x:
+  // (0.99975001708, -0.00999983333, 0.01999766677).
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d t = tilted_axis(x, axis_tilt_frame(x), 0.01, 0.02).e;
+  EXPECT_NEAR(t.x(), 0.9997500170828264, 1e-15);
+  EXPECT_NEAR(t.y(), -0.009999833334166612, 1e-15);
+  EXPECT_NEAR(t.z(), 0.019997666768331163, 1e-15);
+  EXPECT_NEAR(t.norm(), 1.0, 1e-15);
+}
+
+TEST(CalibAxisTilt, SmallTiltsTurnTheAxisByMinusDlambdaAlongUAndDmuAlongW) {
+  const Eigen::Vector3d e = Eigen::Vector3d::UnitY();  // channel 7: u = +z, w = +x
+  const AxisTiltFrame f = axis_tilt_frame(e);
+  const Eigen::Vector3d t = tilted_axis(e, f, 2e-6, -3e-6).e;
+  EXPECT_LT((t - (e - 2e-6 * Eigen::Vector3d::UnitZ() - 3e-6 * Eigen::Vector3d::UnitX())).norm(), 1e-11);
+  EXPECT_EQ(tilted_axis(e, f, 0, 0).e, e);  // zero tilts: the nominal axis to the bit
 }
 
 TEST(CalibAxisTilt, DerivativesMatchCentralDifferences) {

@@ -11,13 +11,13 @@ namespace {
 
 using test::InputGenerator;
 
-// Eq. (11) written out: eq. (1) at rho*(T) = (rho + δrho)(1 + αΔT) along e* = perturbed_axis,
+// Eq. (11) written out: eq. (1) at rho*(T) = (rho + δrho)(1 + αΔT) along e* (host_sim's perturbed),
 // then scale factor, temperature drift and bias — through host_sim's own eq. (1).
 double equation_11(const Eigen::Vector3d& rho, const Eigen::Vector3d& e, double alpha, const ParamVector& x,
                    const Eigen::Vector3d& f, const Eigen::Vector3d& w, const Eigen::Vector3d& dw, double dT) {
-  const Eigen::Vector3d rho_t = (rho + x.head<3>()) * (1 + alpha * dT);
-  const Eigen::Vector3d e_t = sim::perturbed_axis(e, x[kDlambda], x[kDmu]);
-  return (1 + x[kScale]) * (sim::specific_force_along(rho_t, e_t, f, w, dw) + x[kTempCoeff] * dT) + x[kBias];
+  const sim::RedundantChannel t = sim::perturbed({rho, e}, {x.head<3>(), x[kDlambda], x[kDmu]});
+  return (1 + x[kScale]) * (sim::specific_force_along(t.rho_b_m * (1 + alpha * dT), t.e_b, f, w, dw) +
+                            x[kTempCoeff] * dT) + x[kBias];
 }
 
 TEST(CalibChannelModel, PredictsEquation11AtTheTrueGeometry) {

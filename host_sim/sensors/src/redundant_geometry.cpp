@@ -4,6 +4,7 @@
 #include <string>
 
 #include "config_check.hpp"
+#include "hins/calib/axis_tilt.hpp"
 
 namespace hins::sim {
 
@@ -19,24 +20,9 @@ RedundantGeometry seed_nominal_geometry(double arm_m) {
   return g;
 }
 
-AxisErrorFrame axis_error_frame(const Eigen::Vector3d& e_b) {
-  int largest = 0;
-  e_b.cwiseAbs().maxCoeff(&largest);
-  const Eigen::Vector3d next = Eigen::Vector3d::Unit((largest + 1) % 3);
-  const Eigen::Vector3d u = (next - next.dot(e_b) * e_b).normalized();
-  return {u, e_b.cross(u)};
-}
-
-Eigen::Vector3d perturbed_axis(const Eigen::Vector3d& e_b, double dlambda_rad, double dmu_rad) {
-  const AxisErrorFrame f = axis_error_frame(e_b);
-  // sin(π/2 + dλ) = cos dλ and cos(π/2 + dλ) = −sin dλ, written so zero angles give e exactly.
-  return std::cos(dlambda_rad) * std::cos(dmu_rad) * e_b - std::sin(dlambda_rad) * f.u +
-         std::cos(dlambda_rad) * std::sin(dmu_rad) * f.w;
-}
-
 RedundantChannel perturbed(const RedundantChannel& nominal, const ChannelGeometryError& error) {
   return {nominal.rho_b_m + error.drho_m,
-          perturbed_axis(nominal.e_b, error.dlambda_rad, error.dmu_rad)};
+          calib::tilted_axis(nominal.e_b, calib::axis_tilt_frame(nominal.e_b), error.dlambda_rad, error.dmu_rad).e};
 }
 
 void validate(const RedundantGeometry& geometry, std::string_view name) {

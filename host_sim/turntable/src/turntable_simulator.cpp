@@ -12,11 +12,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// Streams of the turntable's own draws, beside the sensor models' SensorStream ids (which the
-// simulator uses for what it shares with them: geometry, channel chains, IMU triads).
-enum class TurntableStream : std::uint64_t { kModuleDraws = 101, kEncoders = 102, kTemperature = 103 };
-Rng stream(std::uint64_t seed, TurntableStream s) { return substream(seed, static_cast<SensorStream>(s)); }
-
 template <class Triad>
 Triad drawn(Triad e, double scale_std, double misalignment_std, Rng& rng) {
   for (int i = 0; i < 3; ++i) e.scale_factor[i] += scale_std * rng.normal();
@@ -58,9 +53,9 @@ TurntableSimulator::TurntableSimulator(const TurntableSetup& setup)
       channel_rng_(substream(setup.seed, SensorStream::kRedundantChannels)),
       gyro_rng_(substream(setup.seed, SensorStream::kGyro)),
       accel_rng_(substream(setup.seed, SensorStream::kAccel)),
-      draw_rng_(stream(setup.seed, TurntableStream::kModuleDraws)),
-      encoder_rng_(stream(setup.seed, TurntableStream::kEncoders)),
-      temperature_rng_(stream(setup.seed, TurntableStream::kTemperature)),
+      draw_rng_(substream(setup.seed, SensorStream::kTurntableModule)),
+      encoder_rng_(substream(setup.seed, SensorStream::kTurntableEncoders)),
+      temperature_rng_(substream(setup.seed, SensorStream::kTurntableTemperature)),
       block_(setup.module.block, geometry_rng_, channel_rng_, "module"),
       gyro_errors_(drawn(setup.imu.gyro, setup.imu.gyro_scale_std, setup.imu.gyro_misalignment_std_rad, draw_rng_)),
       accel_errors_(drawn(setup.imu.accel, setup.imu.accel_scale_std, setup.imu.accel_misalignment_std_rad, draw_rng_)),

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "hins/calib/axis_tilt.hpp"
+
 #include "sample_stats.hpp"
 
 namespace hins::sim {
@@ -40,7 +42,7 @@ TEST(RedundantBlockModel, DrawnAxisErrorHasTheConfiguredRmsAngle) {
     const RedundantBlockModel m = make(c, seed);
     for (int i = 0; i < 9; ++i, ++n) {
       const Eigen::Vector3d e = m.nominal_geometry().channels[i].e_b, t = m.true_geometry().channels[i].e_b;
-      const AxisErrorFrame f = axis_error_frame(e);
+      const calib::AxisTiltFrame f = calib::axis_tilt_frame(e);
       const double dlambda = std::asin(-t.dot(f.u)), dmu = std::atan2(t.dot(f.w), t.dot(e));
       sum_sq += dlambda * dlambda + dmu * dmu;
     }

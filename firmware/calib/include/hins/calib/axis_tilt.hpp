@@ -1,6 +1,6 @@
 #pragma once
 // A channel's axis error as two small tilts off its nominal axis e, in the angle convention of
-// geometry.json (the seed's eq. (10) angles, host_sim's perturbed_axis):
+// geometry.json (the seed's eq. (10) angles; host_sim draws its true axes with it too):
 //   e* = sin(l)cos(m)·e + cos(l)·u + sin(l)sin(m)·w,  l = π/2 + dlambda, m = dmu
 //      ≈ e − dlambda·u + dmu·w,
 // with (e, u, w) right-handed, u = +y for e = ±x, +z for e = ±y, +x for e = ±z (for an axis off

@@ -23,25 +23,15 @@ struct RedundantGeometry {
 // axis collinear to rho; ch7 e=+y at (R,0,0); ch8 e=+z at (0,R,0); ch9 e=+x at (0,0,R).
 RedundantGeometry seed_nominal_geometry(double arm_m = 0.4);
 
-// Axis-error frame of geometry.json: (e, u, w) right-handed, u = +y for e = ±x, +z for e = ±y,
-// +x for e = ±z, w = e × u. For an axis off the body axes, u is the next body axis after e's
-// largest component, made orthogonal to e.
-struct AxisErrorFrame {
-  Eigen::Vector3d u, w;
-};
-AxisErrorFrame axis_error_frame(const Eigen::Vector3d& e_b);
-
-// Placement and axis error of one channel. The axis error is two small angles in the
-// convention of geometry.json ("axis_angle_convention", the seed's eq. (10) angles):
-//   e_true = sin(l)cos(m)·e + cos(l)·u + sin(l)sin(m)·w,  l = π/2 + dlambda, m = dmu
-// i.e. e_true ≈ e − dlambda·u + dmu·w.
+// Placement and axis error of one channel. The axis error is two small tilts in the convention
+// of geometry.json ("axis_angle_convention", the seed's eq. (10) angles), the estimator's own
+// (calib::tilted_axis, calib/axis_tilt.hpp): e_true ≈ e − dlambda·u + dmu·w.
 struct ChannelGeometryError {
   Eigen::Vector3d drho_m = Eigen::Vector3d::Zero();
   double dlambda_rad = 0;
   double dmu_rad = 0;
 };
 
-Eigen::Vector3d perturbed_axis(const Eigen::Vector3d& e_b, double dlambda_rad, double dmu_rad);
 RedundantChannel perturbed(const RedundantChannel& nominal, const ChannelGeometryError& error);
 
 // Each rho finite, each e finite and of unit length (to 1e-9).

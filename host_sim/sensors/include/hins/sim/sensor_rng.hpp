@@ -29,6 +29,11 @@ enum class SensorStream : std::uint64_t {
   kRedundantChannels = 4,
   kAltimeter = 5,
   kGnss = 6,
+  // The turntable rig (host_sim/turntable): draws of the module's scale factors, temperature
+  // coefficients and the IMU triads' errors; the encoders' noise; the logged temperature's noise.
+  kTurntableModule = 101,
+  kTurntableEncoders = 102,
+  kTurntableTemperature = 103,
 };
 
 // The stream's engine is seeded with splitmix64(seed, id): neighbouring seeds and ids give

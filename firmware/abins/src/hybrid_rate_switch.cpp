@@ -29,7 +29,10 @@ AbinsCheck HybridRateSwitch::init(const AbinsConfig& config) {
   const AbinsCheck check = check_config(config);
   if (!check.ok()) return check;
   config_ = config;
-  arms_ = arms_of(config.geometry);
+  intake_ = {};
+  if (config.has_module_calibration)
+    intake_ = take_calibration(config.module_calibration, config_.geometry, config_.calibration);
+  arms_ = arms_of(config_.geometry);
   switch_radps_ = config.switch_dps * kRadPerDeg;
   release_radps_ = (config.switch_dps - config.hysteresis_dps) * kRadPerDeg;
   range_radps_ = config.gyro_range_dps * kRadPerDeg;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "hins/app/firmware_app.hpp"
+#include "hins/sim/calibration_file.hpp"
 #include "hins/sim/config_document.hpp"
 #include "hins/sim/scenario_catalog.hpp"
 
@@ -225,6 +226,17 @@ Scenario load_scenario(const std::string& name_or_path, const std::vector<std::s
   // [abins] is the name for the hybrid switch's keys (abins.enabled, abins.switch_dps).
   s.firmware = parse_firmware(root.table("firmware"), root.table("abins"), s.trajectory.start,
                               s.sensors.redundant.nominal.channels[0].rho_b_m.norm());
+  // [calibration] file: the module's turntable calibration (docs/calibration.md). A malformed,
+  // edited, stale or mismatching file is refused here, in one line, before anything flies.
+  ConfigTable cal = root.table("calibration");
+  const std::string not_before = cal.string("not_before", "");
+  if (cal.has("file")) {
+    CalibrationExpectations expect;
+    expect.nominal_arm_m = s.sensors.redundant.nominal.channels[0].rho_b_m.norm();
+    if (!not_before.empty()) expect.not_before = not_before;
+    s.firmware.abins.module_calibration = read_calibration_file(cal.string("file", ""), expect).calibration;
+    s.firmware.abins.has_module_calibration = true;
+  }
   s.cost_model = parse_cost_model(root.table("sim").table("task_cost"));
   doc.finish();
   checked(s.file, "trajectory", [&] { validate(s.trajectory); return 0; });

@@ -17,3 +17,9 @@ hins_add_test(sim_turntable_table1_test
   LIBS hins_sim_turntable
   LABELS long
   TIMEOUT 1200)
+hins_add_test(sim_calibration_end_to_end_test
+  SOURCES calibration_end_to_end_test.cpp
+  LIBS hins_sim_turntable hins_sim_cli)
+# The end-to-end ABINS rate error table of docs/calibration.md (prints it; not a test).
+add_executable(calibration_end_to_end_report calibration_end_to_end_report.cpp)
+target_link_libraries(calibration_end_to_end_report PRIVATE hins_sim_turntable hins_sim_runner)

@@ -26,6 +26,7 @@
 #include "hins/abins/abins_calibration.hpp"
 #include "hins/abins/abins_check.hpp"
 #include "hins/abins/abins_geometry.hpp"
+#include "hins/abins/calibration_intake.hpp"
 #include "hins/sensing/cycle_sample.hpp"
 
 namespace hins::abins {
@@ -42,8 +43,13 @@ struct AbinsConfig {
   // the threshold; each switch costs nothing but a log line, so the dwell only limits chatter.
   double min_dwell_s = 0.5;
   double gyro_range_dps = 2000;  // ICM-42688-P full scale
-  AbinsGeometry geometry = seed_geometry(0.4);
+  AbinsGeometry geometry = seed_geometry(0.4);  // nominal
   AbinsCalibration calibration;
+  // The module's turntable calibration, sealed with its CRC: when given, init() flies its arms,
+  // biases and scale factors instead of the two above (take_calibration); when it fails its
+  // check, the nominal values fly and calibration_intake() says so.
+  bool has_module_calibration = false;
+  calib::ModuleCalibration module_calibration;
 };
 
 // Switch parameters, then geometry, then calibration.
@@ -64,13 +70,15 @@ struct RateSourceResult {
 
 class HybridRateSwitch {
  public:
-  // Checks the configuration (check_config); update() may only run after an ok. Resets state.
+  // Checks the configuration (check_config), takes the module calibration in; update() may only
+  // run after an ok. Resets state.
   AbinsCheck init(const AbinsConfig& config);
   RateSourceResult update(const sensing::CycleSample& s);
 
   RateSource source() const { return source_; }
   std::uint32_t switch_count() const { return switch_count_; }
   double time_in_abins_s() const { return static_cast<double>(time_in_abins_us_) * 1e-6; }
+  const CalibrationIntake& calibration_intake() const { return intake_; }
 
  private:
   struct XRate {
@@ -78,7 +86,8 @@ class HybridRateSwitch {
   };
   XRate abins_x_rate(const sensing::CycleSample& s, Eigen::Vector3d& f_O, double dt_s) const;
 
-  AbinsConfig config_;
+  AbinsConfig config_;  // as flown: geometry and calibration after the intake
+  CalibrationIntake intake_;
   AbinsArms arms_;
   double switch_radps_ = 0, release_radps_ = 0, range_radps_ = 0, weight_y_ = 0.5;
   std::int64_t dwell_us_ = 0;

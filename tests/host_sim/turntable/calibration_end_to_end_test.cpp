@@ -1,0 +1,112 @@
+// End to end (docs/calibration.md): the module of the seed-uncalibrated flight, calibrated on the
+// turntable by `hins-sim calibrate` as documented, then flown on its nominal geometry and with
+// calibration.file. Flights shortened to 330 s (300 s on ABINS) to keep the test short.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "hins/sim/calibrate_command.hpp"
+#include "hins/sim/commands.hpp"
+#include "hins/sim/flight_rate_error.hpp"
+#include "hins/sim/input_error.hpp"
+#include "hins/sim/scenario.hpp"
+#include "hins/sim/turntable_simulator.hpp"
+
+namespace hins::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The documented lab run: hins-sim calibrate --program tumble --noise-class board --set imu.enabled=false
+TEST(CalibrationEndToEnd, TheTurntableDrawsTheModuleTheFlightFlies) {
+  const Scenario s = load_scenario("seed-uncalibrated", {});
+  const SensorSuite flight(s.sensors, s.seed);
+  const TurntableSetup lab = load_turntable_setup("tumble", {"module.noise_class=board", "imu.enabled=false"});
+  ASSERT_EQ(lab.seed, s.seed);
+  const TurntableSimulator table(lab);
+  double misplaced = 0;
+  for (int i = 0; i < sensing::kRedundantChannels; ++i) {
+    EXPECT_EQ(table.true_geometry().channels[i].rho_b_m, flight.true_geometry().channels[i].rho_b_m) << i + 1;
+    EXPECT_EQ(table.true_geometry().channels[i].e_b, flight.true_geometry().channels[i].e_b) << i + 1;
+    EXPECT_NEAR(table.truth().channels[i].value[calib::kBias], flight.redundant_bias_mps2(i), 1e-15) << i + 1;
+    misplaced += (flight.true_geometry().channels[i].rho_b_m - flight.nominal_geometry().channels[i].rho_b_m).norm();
+  }
+  EXPECT_GT(misplaced / sensing::kRedundantChannels, 5e-4);  // ≈1 mm per channel: not the seed's 1.2 µm
+}
+
+nlohmann::json fly(const std::string& name, std::vector<std::string> sets) {
+  const fs::path out = fs::path(::testing::TempDir()) / ("hins_calib_e2e_" + name);
+  fs::remove_all(out);
+  EXPECT_EQ(command_run(RunArgs{"seed-uncalibrated", out.string(), sets, std::nullopt, false}), 0);
+  std::ifstream in(out / "summary.json");
+  return nlohmann::json::parse(in)["channels"]["autonomous"];
+}
+
+TEST(CalibrationEndToEnd, FlyingTheCalibrationCutsTheAbinsRateAndRollErrors) {
+  const fs::path lab = fs::path(::testing::TempDir()) / "hins_calib_e2e_lab";
+  fs::remove_all(lab);
+  ASSERT_EQ(command_calibrate({"--program", "tumble", "--noise-class", "board", "--set", "imu.enabled=false", "--out",
+                               lab.string()}),
+            0);
+  const std::vector<std::string> nominal_sets{"scenario.duration_s=330"};
+  const std::vector<std::string> calibrated_sets{"scenario.duration_s=330",
+                                                 "calibration.file=" + (lab / "calibration.toml").string()};
+  const Scenario nominal = load_scenario("seed-uncalibrated", nominal_sets);
+  const Scenario calibrated = load_scenario("seed-uncalibrated", calibrated_sets);
+  ASSERT_TRUE(calibrated.firmware.abins.has_module_calibration);
+
+  const FlightRateError before =
+      flight_abins_rate_error(nominal.trajectory, nominal.sensors, nominal.seed, nominal.firmware.abins);
+  const FlightRateError after =
+      flight_abins_rate_error(calibrated.trajectory, calibrated.sensors, calibrated.seed, calibrated.firmware.abins);
+  EXPECT_NEAR(before.abins_s, 317.2, 0.5);  // from 100 deg/s in the spin-up (t = 12.8 s)
+  EXPECT_NEAR(after.abins_s, before.abins_s, 0.5);
+  std::printf("ABINS rate error, deg/s: before rms %.3e mean %.3e, after rms %.3e mean %.3e\n", before.rms_dps,
+              before.mean_dps, after.rms_dps, after.mean_dps);
+  EXPECT_GT(std::abs(before.mean_dps), 20 * std::abs(after.mean_dps));
+  EXPECT_GT(before.rms_dps, 2 * after.rms_dps);
+
+  const nlohmann::json roll_before = fly("nominal", nominal_sets), roll_after = fly("calibrated", calibrated_sets);
+  EXPECT_GT(roll_before["roll_err_max_deg"].get<double>(), 20 * roll_after["roll_err_max_deg"].get<double>());
+}
+
+TEST(CalibrationEndToEnd, RefusesABadCalibrationFileNamingItAndWhy) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "hins_calib_e2e_bad";
+  fs::remove_all(dir);
+  ASSERT_EQ(command_calibrate({"--program", "tumble", "--duration", "20", "--noise-class", "board", "--set",
+                               "imu.enabled=false", "--out", dir.string()}),
+            0);
+  const std::string file = (dir / "calibration.toml").string();
+  const auto refusal = [](std::vector<std::string> sets) {
+    try {
+      load_scenario("seed-uncalibrated", sets);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refusal({"calibration.file=" + file}), "accepted");
+  EXPECT_NE(refusal({"calibration.file=" + file, "sensors.redundant.arm_m=0.3"}).find("the module's nominal arm is 0.3"),
+            std::string::npos);
+  EXPECT_NE(refusal({"calibration.file=" + file, "calibration.not_before=\"2999-01-01\""}).find("(stale)"),
+            std::string::npos);
+  EXPECT_NE(refusal({"calibration.file=" + (dir / "none.toml").string()}).find("none.toml: cannot open"),
+            std::string::npos);
+  std::string text;
+  {
+    std::ifstream in(file);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::size_t at = text.find("\nbias_mps2 = ") + 1;
+  text.replace(at, text.find('\n', at) - at, "bias_mps2 = 0.5");  // an edited value
+  std::ofstream(dir / "edited.toml") << text;
+  EXPECT_NE(refusal({"calibration.file=" + (dir / "edited.toml").string()}).find("edited.toml: key 'calibration.checksum'"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace hins::sim

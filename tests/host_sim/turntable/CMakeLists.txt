@@ -17,9 +17,16 @@ hins_add_test(sim_turntable_table1_test
   LIBS hins_sim_turntable
   LABELS long
   TIMEOUT 1200)
+# End to end (docs/calibration.md): the module of seed-uncalibrated calibrated, then flown; the
+# full flights that give the docs' table are LABELS long.
 hins_add_test(sim_calibration_end_to_end_test
   SOURCES calibration_end_to_end_test.cpp
-  LIBS hins_sim_turntable hins_sim_cli)
+  LIBS hins_sim_turntable hins_sim_runner)
+hins_add_test(sim_calibration_end_to_end_flight_test
+  SOURCES calibration_end_to_end_flight_test.cpp
+  LIBS hins_sim_turntable hins_sim_cli
+  LABELS long
+  TIMEOUT 600)
 # The end-to-end ABINS rate error table of docs/calibration.md (prints it; not a test).
 add_executable(calibration_end_to_end_report calibration_end_to_end_report.cpp)
 target_link_libraries(calibration_end_to_end_report PRIVATE hins_sim_turntable hins_sim_runner)

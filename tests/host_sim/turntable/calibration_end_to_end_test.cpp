@@ -1,16 +1,14 @@
 // End to end (docs/calibration.md): the module of the seed-uncalibrated flight, calibrated on the
-// turntable by `hins-sim calibrate` as documented, then flown on its nominal geometry and with
-// calibration.file. Flights shortened to 330 s (300 s on ABINS) to keep the test short.
+// turntable by `hins-sim calibrate` as documented, then its ABINS rate error on its nominal
+// geometry and with calibration.file, on the flight shortened to 330 s (the full flight and its
+// roll errors: calibration_end_to_end_flight_test, long).
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
-#include <nlohmann/json.hpp>
-
-#include "hins/sim/calibrate_command.hpp"
-#include "hins/sim/commands.hpp"
+#include "end_to_end_lab.hpp"
 #include "hins/sim/flight_rate_error.hpp"
 #include "hins/sim/input_error.hpp"
 #include "hins/sim/scenario.hpp"
@@ -38,48 +36,25 @@ TEST(CalibrationEndToEnd, TheTurntableDrawsTheModuleTheFlightFlies) {
   EXPECT_GT(misplaced / sensing::kRedundantChannels, 5e-4);  // ≈1 mm per channel: not the seed's 1.2 µm
 }
 
-nlohmann::json fly(const std::string& name, std::vector<std::string> sets) {
-  const fs::path out = fs::path(::testing::TempDir()) / ("hins_calib_e2e_" + name);
-  fs::remove_all(out);
-  EXPECT_EQ(command_run(RunArgs{"seed-uncalibrated", out.string(), sets, std::nullopt, false}), 0);
-  std::ifstream in(out / "summary.json");
-  return nlohmann::json::parse(in)["channels"]["autonomous"];
-}
-
-TEST(CalibrationEndToEnd, FlyingTheCalibrationCutsTheAbinsRateAndRollErrors) {
-  const fs::path lab = fs::path(::testing::TempDir()) / "hins_calib_e2e_lab";
-  fs::remove_all(lab);
-  ASSERT_EQ(command_calibrate({"--program", "tumble", "--noise-class", "board", "--set", "imu.enabled=false", "--out",
-                               lab.string()}),
-            0);
-  const std::vector<std::string> nominal_sets{"scenario.duration_s=330"};
-  const std::vector<std::string> calibrated_sets{"scenario.duration_s=330",
-                                                 "calibration.file=" + (lab / "calibration.toml").string()};
-  const Scenario nominal = load_scenario("seed-uncalibrated", nominal_sets);
-  const Scenario calibrated = load_scenario("seed-uncalibrated", calibrated_sets);
+TEST(CalibrationEndToEnd, TheCalibratedGeometryCutsTheAbinsRateError) {
+  const std::string file = test::lab_calibration("rate").string();
+  const Scenario nominal = load_scenario("seed-uncalibrated", {"scenario.duration_s=330"});
+  const Scenario calibrated = load_scenario("seed-uncalibrated", {"scenario.duration_s=330", "calibration.file=" + file});
   ASSERT_TRUE(calibrated.firmware.abins.has_module_calibration);
-
   const FlightRateError before =
       flight_abins_rate_error(nominal.trajectory, nominal.sensors, nominal.seed, nominal.firmware.abins);
   const FlightRateError after =
       flight_abins_rate_error(calibrated.trajectory, calibrated.sensors, calibrated.seed, calibrated.firmware.abins);
   EXPECT_NEAR(before.abins_s, 317.2, 0.5);  // from 100 deg/s in the spin-up (t = 12.8 s)
   EXPECT_NEAR(after.abins_s, before.abins_s, 0.5);
-  std::printf("ABINS rate error, deg/s: before rms %.3e mean %.3e, after rms %.3e mean %.3e\n", before.rms_dps,
-              before.mean_dps, after.rms_dps, after.mean_dps);
+  // 0.114 -> 0.0026 deg/s: what is left is the tilts' pickup of the boost (docs).
+  EXPECT_GT(std::abs(before.mean_dps), 0.1);
   EXPECT_GT(std::abs(before.mean_dps), 20 * std::abs(after.mean_dps));
   EXPECT_GT(before.rms_dps, 2 * after.rms_dps);
-
-  const nlohmann::json roll_before = fly("nominal", nominal_sets), roll_after = fly("calibrated", calibrated_sets);
-  EXPECT_GT(roll_before["roll_err_max_deg"].get<double>(), 20 * roll_after["roll_err_max_deg"].get<double>());
 }
 
 TEST(CalibrationEndToEnd, RefusesABadCalibrationFileNamingItAndWhy) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "hins_calib_e2e_bad";
-  fs::remove_all(dir);
-  ASSERT_EQ(command_calibrate({"--program", "tumble", "--duration", "20", "--noise-class", "board", "--set",
-                               "imu.enabled=false", "--out", dir.string()}),
-            0);
+  const fs::path dir = test::lab_calibration("bad", {"--duration", "20"}).parent_path();
   const std::string file = (dir / "calibration.toml").string();
   const auto refusal = [](std::vector<std::string> sets) {
     try {

@@ -165,13 +165,20 @@ int main(int argc, char** argv) {
                                                    {"argument", exact(c.argument)}},
                                -1));
   }
-  for (const CommandAck& a : {CommandAck{3, 200, false, RefusalReason::in_flight, 201},
-                              CommandAck{1, 255, true, RefusalReason::none, 0}}) {
-    frames.push_back(vector_of(encode_ack(a, 9), {{"command", exact(a.command)}, {"sequence", exact(a.sequence)},
-                                                  {"accepted", exact(flag(a.accepted))},
-                                                  {"reason", exact(static_cast<double>(a.reason))},
-                                                  {"next_sequence", exact(a.next_sequence)}},
-                               9));
+  // An ACK for every reason (the last one, unsupported, the highest code), and an acceptance.
+  std::vector<CommandAck> acks{CommandAck{1, 255, true, RefusalReason::none, 0}};
+  for (int r = 1; r <= static_cast<int>(RefusalReason::unsupported); ++r)
+    acks.push_back({static_cast<std::uint8_t>(r % 3 + 1), static_cast<std::uint8_t>(190 + 9 * r), false,
+                    static_cast<RefusalReason>(r), static_cast<std::uint8_t>(191 + 9 * r)});
+  int ack_counter = 9;
+  for (const CommandAck& a : acks) {
+    ack_counter = (ack_counter + 1) % 16;
+    frames.push_back(vector_of(encode_ack(a, static_cast<std::uint8_t>(ack_counter)),
+                               {{"command", exact(a.command)}, {"sequence", exact(a.sequence)},
+                                {"accepted", exact(flag(a.accepted))},
+                                {"reason", exact(static_cast<double>(a.reason))},
+                                {"next_sequence", exact(a.next_sequence)}},
+                               ack_counter));
   }
   std::ofstream out(argv[1]);
   out << nlohmann::json{{"frames", frames}}.dump(1) << '\n';

@@ -83,7 +83,7 @@ TEST(TelemetryScheduler, TheCycleAllocatesNothing) {
   bus.queue(encode_command({CommandCode::start_alignment, 1, 0}));
   hins::test::ScopedNoAlloc no_alloc;
   scheduler.send_due(in);
-  EXPECT_TRUE(scheduler.service_commands(false).has_value());
+  EXPECT_TRUE(scheduler.service_commands({true, kAllCommands}).has_value());
 }
 
 TEST(TelemetryScheduler, ScheduleRulesAreChecked) {

@@ -79,10 +79,11 @@ void FirmwareApp::nav_autonomous() {
   if (autonomous_mode_ == ChannelMode::align_failed) return;
   if (autonomous_mode_ == ChannelMode::align) {
     alignment_.add(autonomous_increment_);
-    // The rest ends duration_s after power-up (t = 0 on the firmware clock), however late the
-    // first sample came (the sensors' self-tests take time): levelling must not see the launch.
+    // The rest ends duration_s after its start (power-up, t = 0 on the firmware clock, or a
+    // command), however late the first sample came (the sensors' self-tests take time):
+    // levelling must not see the launch.
     const auto align_us = static_cast<std::int64_t>(cfg_.alignment.duration_s * 1e6 + 0.5);
-    if (sample_.t_us >= align_us) {
+    if (sample_.t_us >= alignment_start_us_ + align_us) {
       nav::NavState s;
       const AlignmentConfig& a = cfg_.alignment;
       // Too few samples at rest to level (sensors late or missing): refuse to navigate rather
@@ -203,6 +204,29 @@ void FirmwareApp::telemetry() {
   in.identity.version_minor = 1;
   in.identity.version_patch = 0;
   telemetry_.send_due(in);
+  // Ground commands are judged on the in_flight the MODE frame reports; set_mode is refused as
+  // unsupported (forcing an attitude source would outlast the ground and override the switch).
+  const telemetry::CommandConditions conditions{
+      !in.in_flight, telemetry::command_bit(telemetry::CommandCode::start_alignment) |
+                         telemetry::command_bit(telemetry::CommandCode::reset)};
+  if (const auto command = telemetry_.service_commands(conditions)) execute(*command);
+}
+
+// An accepted ground command (docs/telemetry.md), on the ground only. The alignment restarts at
+// rest from now; reset also restarts the hybrid switch (its state and switch counters, checked
+// at init()). The input counters stay: they count since power-up, and receivers take differences.
+void FirmwareApp::execute(const telemetry::Command& command) {
+  switch (command.code) {
+    case telemetry::CommandCode::reset:
+      static_cast<void>(rate_switch_.init(cfg_.abins));
+      [[fallthrough]];
+    case telemetry::CommandCode::start_alignment:
+      alignment_.reset();
+      autonomous_mode_ = ChannelMode::align;
+      alignment_start_us_ = cycle_end_us_;
+      return;
+    case telemetry::CommandCode::set_mode: return;  // not in the executable set above
+  }
 }
 
 }  // namespace hins::app

@@ -36,7 +36,7 @@ hal::CanFrame encode_ack(const CommandAck& ack, std::uint8_t counter) {
   return pack_frame(message_spec(MessageId::command_ack), v, counter);
 }
 
-CommandVerdict CommandGate::judge(const hal::CanFrame& frame, bool in_flight) {
+CommandVerdict CommandGate::judge(const hal::CanFrame& frame, const CommandConditions& conditions) {
   CommandVerdict v;
   v.ack.command = frame.data[0];
   v.ack.sequence = frame.data[1];
@@ -60,15 +60,18 @@ CommandVerdict CommandGate::judge(const hal::CanFrame& frame, bool in_flight) {
   next_sequence_ = static_cast<std::uint8_t>(v.ack.sequence + 1);
   v.ack.next_sequence = next_sequence_;
   const std::uint32_t arg = static_cast<std::uint32_t>(u.values[2]);
+  const auto code = static_cast<CommandCode>(v.ack.command);
   if (!known(v.ack.command)) {
     v.ack.reason = RefusalReason::unknown_command;
-  } else if (!argument_ok(static_cast<CommandCode>(v.ack.command), arg)) {
+  } else if ((conditions.executable & command_bit(code)) == 0) {
+    v.ack.reason = RefusalReason::unsupported;
+  } else if (!argument_ok(code, arg)) {
     v.ack.reason = RefusalReason::bad_argument;
-  } else if (in_flight) {
+  } else if (!conditions.on_ground) {
     v.ack.reason = RefusalReason::in_flight;
   } else {
     v.ack.accepted = true;
-    v.execute = Command{static_cast<CommandCode>(v.ack.command), v.ack.sequence, arg};
+    v.execute = Command{code, v.ack.sequence, arg};
   }
   have_last_ = true;
   last_frame_ = frame;

@@ -26,7 +26,7 @@ constexpr ValueName kReasonNames[] = {
     named(RefusalReason::none),          named(RefusalReason::in_flight),
     named(RefusalReason::bad_checksum),  named(RefusalReason::bad_sequence),
     named(RefusalReason::unknown_command), named(RefusalReason::bad_argument),
-    named(RefusalReason::bad_length)};
+    named(RefusalReason::bad_length),    named(RefusalReason::unsupported)};
 
 constexpr SignalSpec flag(const char* name, std::uint8_t bit, const char* comment) {
   return {name, bit, 1, false, 1, 0, "", comment};

@@ -26,13 +26,13 @@ SendReport TelemetryScheduler::send_due(const TelemetryInput& in) {
   return report;
 }
 
-std::optional<Command> TelemetryScheduler::service_commands(bool in_flight) {
+std::optional<Command> TelemetryScheduler::service_commands(const CommandConditions& conditions) {
   const std::uint32_t command_id = message_spec(MessageId::command).can_id;
   hal::CanFrame frame;
   for (std::uint32_t i = 0; i < kMaxReceivePerCycle; ++i) {
     if (bus_.receive(frame) != hal::Status::ok) break;
     if (frame.extended || frame.id != command_id) continue;
-    const CommandVerdict verdict = gate_.judge(frame, in_flight);
+    const CommandVerdict verdict = gate_.judge(frame, conditions);
     std::uint8_t& counter = counters_[index_of(MessageId::command_ack)];
     SendReport ignored;
     send(encode_ack(verdict.ack, counter), ignored);

@@ -81,6 +81,7 @@ class FirmwareApp {
   void aiding();
   void publish();
   void telemetry();
+  void execute(const telemetry::Command& command);
 
   FirmwareConfig cfg_;
   FirmwarePorts ports_;
@@ -97,6 +98,7 @@ class FirmwareApp {
   nav::ImuIncrement autonomous_increment_{};  // ω_x from the hybrid switch
 
   nav::StaticAlignment alignment_;
+  std::int64_t alignment_start_us_ = 0;  // power-up, or the last start_alignment/reset command
   nav::Strapdown autonomous_;
   ChannelMode autonomous_mode_ = ChannelMode::align;
 

@@ -1,8 +1,8 @@
 #pragma once
 // Commands from the ground (frame COMMAND) and their acknowledgement (COMMAND_ACK). A command
 // is executed only if its frame is intact (8 bytes, CRC-8 over identifier and data), its
-// sequence number is the one expected, the command and its argument are known, and the vehicle
-// is on the ground. Every command frame is answered by exactly one ACK that says accepted, or
+// sequence number is the one expected, the command is known and one the firmware carries out,
+// its argument is valid, and the vehicle is on the ground. Every command frame is answered by exactly one ACK that says accepted, or
 // refused and why. The protocol is stop-and-wait: send, wait for the ACK, send the next.
 //
 // Sequence numbers: the first intact command after start-up sets the sequence; after that each
@@ -26,6 +26,7 @@ enum class RefusalReason : std::uint8_t {
   unknown_command,
   bad_argument,
   bad_length,       // not an 8-byte standard frame
+  unsupported,      // a known command this firmware does not carry out
 };
 // The attitude source a set_mode command asks for (its argument).
 enum class ModeRequest : std::uint8_t { automatic = 0, gyro = 1, abins = 2 };
@@ -49,6 +50,7 @@ constexpr const char* to_string(RefusalReason r) {
     case RefusalReason::unknown_command: return "unknown_command";
     case RefusalReason::bad_argument: return "bad_argument";
     case RefusalReason::bad_length: return "bad_length";
+    case RefusalReason::unsupported: return "unsupported";
   }
   return "unknown";
 }
@@ -57,6 +59,19 @@ struct Command {
   CommandCode code = CommandCode::start_alignment;
   std::uint8_t sequence = 0;
   std::uint32_t argument = 0;
+};
+
+// A set of commands, one bit (1 << code) each.
+using CommandSet = std::uint8_t;
+constexpr CommandSet command_bit(CommandCode c) { return static_cast<CommandSet>(1u << static_cast<unsigned>(c)); }
+inline constexpr CommandSet kAllCommands = command_bit(CommandCode::start_alignment) |
+                                           command_bit(CommandCode::reset) | command_bit(CommandCode::set_mode);
+
+// What the decision needs from the vehicle, filled by the caller every cycle. The defaults
+// refuse everything.
+struct CommandConditions {
+  bool on_ground = false;     // false: every command is refused (in_flight)
+  CommandSet executable = 0;  // the commands the caller carries out; others are unsupported
 };
 
 struct CommandAck {
@@ -81,7 +96,7 @@ class CommandGate {
  public:
   // Judges one COMMAND frame; the caller sends verdict.ack (encode_ack) and executes
   // verdict.execute if set.
-  CommandVerdict judge(const hal::CanFrame& frame, bool in_flight);
+  CommandVerdict judge(const hal::CanFrame& frame, const CommandConditions& conditions);
 
  private:
   bool synced_ = false;

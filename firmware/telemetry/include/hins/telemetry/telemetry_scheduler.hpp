@@ -27,8 +27,9 @@ class TelemetryScheduler {
   SendReport send_due(const TelemetryInput& in);
 
   // Reads what arrived (at most kMaxReceivePerCycle frames, others than COMMAND are dropped)
-  // up to and including the first COMMAND, answers it, and returns it if it is to be executed.
-  std::optional<Command> service_commands(bool in_flight);
+  // up to and including the first COMMAND, judges it on the conditions (CommandGate), sends
+  // its COMMAND_ACK, and returns it if the caller is to execute it now.
+  std::optional<Command> service_commands(const CommandConditions& conditions);
 
   static constexpr std::uint32_t kMaxReceivePerCycle = 8;
 

@@ -6,10 +6,11 @@ hins_add_test(telemetry_frames_test
 hins_add_test(telemetry_schedule_test
   SOURCES bus_load_test.cpp telemetry_scheduler_test.cpp command_gate_test.cpp
   LIBS hins_telemetry hins_test_allocation_counter)
-# Ground commands serviced by the firmware app (the hook in FirmwareApp::telemetry()).
+# Ground commands serviced by the firmware app (the hook in FirmwareApp::telemetry()), and
+# hins-tlm's side of them, end to end on the simulated bus.
 hins_add_test(telemetry_app_commands_test
-  SOURCES app_commands_test.cpp
-  LIBS hins_app hins_telemetry)
+  SOURCES app_commands_test.cpp tlm_commands_test.cpp
+  LIBS hins_app hins_sim_telemetry hins_sim_io)
 hins_add_test(tlm_test
   SOURCES candump_test.cpp telemetry_monitor_test.cpp tlm_cli_test.cpp dbc_contract_test.cpp
   LIBS hins_sim_telemetry hins_sim_io)

@@ -3,11 +3,12 @@
 // watched through the published mode.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <vector>
 
 #include "hins/app/firmware_app.hpp"
 #include "decoded_ack.hpp"
+#include "resting_firmware.hpp"
+#include "telemetry_stream.hpp"
 #include "test_can_bus.hpp"
 
 namespace hins::telemetry {
@@ -15,39 +16,12 @@ namespace {
 
 using app::ChannelMode;
 
-class FakeClock final : public hal::MonotonicClock {
- public:
-  hal::TimeUs now_us() const override { return t; }
-  hal::TimeUs t = 0;
-};
-
-// Level and at rest for ever: only the alignment's timing decides when navigation starts.
-class RestSource final : public sensing::CycleSampleSource {
- public:
-  bool read(std::int64_t t_us, sensing::CycleSample& s) override {
-    s = sensing::CycleSample{};
-    s.t_us = t_us;
-    s.dt_us = 10000;
-    s.acc_mps2 = {0.0, 0.0, -9.81};
-    return true;
-  }
-};
-
-app::FirmwareConfig config() {
-  app::FirmwareConfig c;
-  c.alignment.duration_s = 10.0;
-  c.alignment.lat_rad = 50.0 * M_PI / 180.0;
-  c.alignment.lon_rad = 36.2 * M_PI / 180.0;
-  c.alignment.h_m = 1000.0;
-  return c;
-}
-
 // The firmware on a bus; cycle k ends at k * 10 ms.
 struct Bench {
-  FakeClock clock;
-  RestSource source;
+  testing::ManualClock clock;
+  testing::RestSource source;
   testing::FixedCanBus bus;
-  app::FirmwareApp app{config(), {clock, source, nullptr, nullptr, nullptr, &bus}};
+  app::FirmwareApp app{testing::resting_config(), {clock, source, nullptr, nullptr, nullptr, &bus}};
   int cycle = 0;
   std::vector<CommandAck> acks;
 
@@ -56,8 +30,8 @@ struct Bench {
   void run_to(int last_cycle) {
     while (cycle < last_cycle) {
       bus.clear();
-      clock.t = ++cycle * 10000;
-      app.run_cycle({clock.t, 0});
+      clock.now = ++cycle * 10000;
+      app.run_cycle({clock.now, 0});
       for (std::size_t i = 0; i < bus.sent_count; ++i)
         if (bus.sent[i].id == message_spec(MessageId::command_ack).can_id) acks.push_back(testing::decoded_ack(bus.sent[i]));
     }

@@ -34,24 +34,29 @@ bool parse_uint(std::string_view s, T& out, int base = 10) {
 
 }  // namespace
 
-std::string format_candump_line(hal::TimeUs t_us, std::string_view iface, const hal::CanFrame& f) {
-  if (t_us < 0) throw std::invalid_argument("candump: negative time " + std::to_string(t_us));
+std::string format_cansend_frame(const hal::CanFrame& f) {
   if (f.dlc > 8) throw std::invalid_argument("candump: dlc " + std::to_string(f.dlc) + " above 8");
   if (f.id > (f.extended ? 0x1FFFFFFFu : 0x7FFu))
     throw std::invalid_argument("candump: identifier " + std::to_string(f.id) + " out of range");
+  char id[16];
+  std::snprintf(id, sizeof id, f.extended ? "%08X#" : "%03X#", static_cast<unsigned>(f.id));
+  std::string text = id;
+  for (std::uint8_t i = 0; i < f.dlc; ++i) {
+    text += kHex[f.data[i] >> 4];
+    text += kHex[f.data[i] & 0xF];
+  }
+  return text;
+}
+
+std::string format_candump_line(hal::TimeUs t_us, std::string_view iface, const hal::CanFrame& f) {
+  if (t_us < 0) throw std::invalid_argument("candump: negative time " + std::to_string(t_us));
   char head[48];
   std::snprintf(head, sizeof head, "(%lld.%06lld) ",
                 static_cast<long long>(t_us / 1000000), static_cast<long long>(t_us % 1000000));
   std::string line = head;
   line += iface;
-  char id[16];
-  std::snprintf(id, sizeof id, f.extended ? " %08X#" : " %03X#", static_cast<unsigned>(f.id));
-  line += id;
-  for (std::uint8_t i = 0; i < f.dlc; ++i) {
-    line += kHex[f.data[i] >> 4];
-    line += kHex[f.data[i] & 0xF];
-  }
-  return line;
+  line += ' ';
+  return line + format_cansend_frame(f);
 }
 
 CandumpRecord parse_candump_line(std::string_view line, std::string_view where) {

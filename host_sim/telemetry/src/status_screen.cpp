@@ -19,12 +19,6 @@ std::string fmt(const char* f, ...) {
   return b;
 }
 
-const char* value_name(MessageId id, std::size_t signal, double raw) {
-  for (const auto& n : telemetry::message_spec(id).signals[signal].values)
-    if (n.raw == static_cast<int>(raw)) return n.name;
-  return "?";
-}
-
 std::string flags(const MessageStats& s, std::size_t first) {
   static constexpr const char* kNames[] = {"att", "rates", "vel", "pos"};
   std::string t;

@@ -27,8 +27,15 @@ const char* to_string(LinkEventKind k) {
     case LinkEventKind::counter_jump: return "counter_jump";
     case LinkEventKind::gap: return "gap";
     case LinkEventKind::stale_solution: return "stale_solution";
+    case LinkEventKind::command: return "command";
   }
   return "unknown";
+}
+
+const char* value_name(MessageId id, std::size_t signal, double raw) {
+  for (const auto& n : telemetry::message_spec(id).signals[signal].values)
+    if (n.raw == static_cast<int>(raw)) return n.name;
+  return "?";
 }
 
 TelemetryMonitor::TelemetryMonitor(const telemetry::TelemetrySchedule& schedule) : schedule_(schedule) {}
@@ -36,6 +43,25 @@ TelemetryMonitor::TelemetryMonitor(const telemetry::TelemetrySchedule& schedule)
 void TelemetryMonitor::event(hal::TimeUs t, LinkEventKind k, MessageId m, std::string text) {
   ++event_counts_[static_cast<std::size_t>(k)];
   events_.push_back({t, k, m, telemetry::message_spec(m).name + (": " + text)});
+}
+
+// "start_alignment seq 7 argument 0x00000000" for a command, "start_alignment seq 7 accepted,
+// next 8" or "set_mode seq 0 refused (unsupported), next 1" for its acknowledgement.
+void TelemetryMonitor::command_event(hal::TimeUs t, const telemetry::UnpackedFrame& u) {
+  const MessageId id = u.spec->id;
+  const auto& v = u.values;
+  const char* name = value_name(id, 0, v[0]);
+  std::string text = (name[0] == '?' ? "command " + std::to_string(static_cast<int>(v[0])) : std::string(name)) +
+                     " seq " + std::to_string(static_cast<int>(v[1]));
+  if (id == MessageId::command) {
+    char arg[24];
+    std::snprintf(arg, sizeof arg, " argument 0x%08X", static_cast<unsigned>(v[2]));
+    text += arg;
+  } else {
+    text += v[2] != 0 ? std::string(" accepted") : std::string(" refused (") + value_name(id, 3, v[3]) + ")";
+    text += ", next " + std::to_string(static_cast<int>(v[4]));
+  }
+  event(t, LinkEventKind::command, id, text);
 }
 
 void TelemetryMonitor::feed_foreign(hal::TimeUs rx_us) {
@@ -91,6 +117,7 @@ telemetry::UnpackedFrame TelemetryMonitor::feed(hal::TimeUs rx_us, const hal::Ca
   } else {
     s.first_rx_us = rx_us;
   }
+  if (id == MessageId::command || id == MessageId::command_ack) command_event(rx_us, u);
   ++s.frames;
   s.last_rx_us = rx_us;
   s.last_counter = u.counter;

@@ -1,6 +1,7 @@
 #include "hins/sim/tlm_cli.hpp"
 
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <csignal>
 #include <fstream>
@@ -17,6 +18,7 @@
 #include "hins/sim/socketcan_reader.hpp"
 #include "hins/sim/solution_assembler.hpp"
 #include "hins/sim/status_screen.hpp"
+#include "hins/telemetry/command.hpp"
 
 namespace hins::sim {
 namespace {
@@ -25,9 +27,11 @@ constexpr const char* kUsage =
     "usage: hins-tlm [--csv FILE] [--once] LOG        decode a candump log ('-': standard input)\n"
     "       hins-tlm [--csv FILE] [--once] [--duration S] -i IFACE   decode live from SocketCAN\n"
     "       hins-tlm --print-dbc | --print-frame-table\n"
+    "       hins-tlm --command start_alignment|reset|set_mode SEQ [ARG]   print a command frame for cansend\n"
     "  --csv FILE   write the selected solution, one row per cycle (columns as nav logs, then more)\n"
     "  --once       print the status once at the end instead of refreshing the screen\n"
-    "  --duration S live: stop after S seconds (default: until interrupted; with --once: 1 s)\n";
+    "  --duration S live: stop after S seconds (default: until interrupted; with --once: 1 s)\n"
+    "  --command    ARG defaults to 0, for reset to its key 0x52534554; SEQ 0..255 (docs/telemetry.md)\n";
 
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int) { g_interrupted = true; }
@@ -77,6 +81,31 @@ Options parse(const std::vector<std::string>& args) {
   }
   if (o.log.empty() == o.iface.empty()) throw UsageError("give one candump log or one interface (-i)");
   return o;
+}
+
+// A decimal or 0x-hexadecimal number not above max.
+std::uint64_t parse_number(const std::string& what, const std::string& text, std::uint64_t max) {
+  const bool hex = text.size() > 2 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X');
+  const char* first = text.data() + (hex ? 2 : 0);
+  std::uint64_t v = 0;
+  const auto [p, ec] = std::from_chars(first, text.data() + text.size(), v, hex ? 16 : 10);
+  if (text.empty() || ec != std::errc() || p != text.data() + text.size() || v > max)
+    throw UsageError(what + " " + text + ": expected a number 0.." + std::to_string(max));
+  return v;
+}
+
+// --command NAME SEQ [ARG]: the COMMAND frame as cansend takes it (ID#DATA).
+std::string command_frame(const std::vector<std::string>& args) {
+  if (args.size() < 3 || args.size() > 4) throw UsageError("--command needs NAME SEQ [ARG]");
+  std::optional<telemetry::CommandCode> code;
+  for (const auto c : {telemetry::CommandCode::start_alignment, telemetry::CommandCode::reset,
+                       telemetry::CommandCode::set_mode})
+    if (args[1] == telemetry::to_string(c)) code = c;
+  if (!code) throw UsageError("--command " + args[1] + ": expected start_alignment, reset or set_mode");
+  telemetry::Command c{*code, static_cast<std::uint8_t>(parse_number("SEQ", args[2], 255)),
+                       *code == telemetry::CommandCode::reset ? telemetry::kResetKey : 0u};
+  if (args.size() == 4) c.argument = static_cast<std::uint32_t>(parse_number("ARG", args[3], 0xFFFFFFFFu));
+  return format_cansend_frame(telemetry::encode_command(c));
 }
 
 // Feeds records to the monitor, the assembler and the CSV, and keeps the screen up to date.
@@ -208,6 +237,10 @@ int run_tlm(const std::vector<std::string>& args, std::istream& in, std::ostream
     return 0;
   }
   try {
+    if (!args.empty() && args[0] == "--command") {
+      out << command_frame(args) << '\n';
+      return 0;
+    }
     const Options o = parse(args);
     if (o.iface.empty()) run_log(o, in, out, refresh_screen);
     else run_live(o, out, refresh_screen);

@@ -26,6 +26,8 @@ struct CandumpRecord {
 
 // std::invalid_argument for a negative time, a dlc above 8 or an identifier out of range.
 std::string format_candump_line(hal::TimeUs t_us, std::string_view iface, const hal::CanFrame& f);
+// The frame alone, ID#DATA, as can-utils' cansend takes it (std::invalid_argument as above).
+std::string format_cansend_frame(const hal::CanFrame& f);
 // InputError "<where>: ..." naming the problem for anything that is not a candump line.
 CandumpRecord parse_candump_line(std::string_view line, std::string_view where);
 

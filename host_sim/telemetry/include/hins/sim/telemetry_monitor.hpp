@@ -5,7 +5,8 @@
 //   counter jumps: the rolling counter did not advance by one (frames were lost),
 //   gaps: no frame of a periodic message for more than 1.5 of its periods,
 //   stale solutions: the NAV frame's time of validity did not advance,
-//   stale messages: at the time asked about, nothing for more than 3 periods.
+//   stale messages: at the time asked about, nothing for more than 3 periods;
+// and it reports every command and command acknowledgement it sees (what was asked, the answer).
 #include <array>
 #include <cstdint>
 #include <string>
@@ -17,8 +18,12 @@
 
 namespace hins::sim {
 
-enum class LinkEventKind : std::uint8_t { bad_checksum, wrong_length, counter_jump, gap, stale_solution };
+enum class LinkEventKind : std::uint8_t { bad_checksum, wrong_length, counter_jump, gap, stale_solution, command };
+inline constexpr std::size_t kLinkEventKinds = 6;
 const char* to_string(LinkEventKind k);
+
+// The name of an enumerated signal's raw value (the DBC's VAL_ table), "?" if it has none.
+const char* value_name(telemetry::MessageId id, std::size_t signal, double raw);
 
 struct LinkEvent {
   hal::TimeUs t_us = 0;
@@ -60,11 +65,12 @@ class TelemetryMonitor {
 
  private:
   void event(hal::TimeUs t, LinkEventKind k, telemetry::MessageId m, std::string text);
+  void command_event(hal::TimeUs t, const telemetry::UnpackedFrame& u);
 
   telemetry::TelemetrySchedule schedule_;
   std::array<MessageStats, telemetry::kMessageCount> stats_{};
   std::vector<LinkEvent> events_;
-  std::array<std::uint64_t, 5> event_counts_{};
+  std::array<std::uint64_t, kLinkEventKinds> event_counts_{};
   std::uint64_t foreign_ = 0, total_ = 0;
   hal::TimeUs last_rx_us_ = -1;
 };

@@ -15,17 +15,21 @@ namespace hins::telemetry {
 namespace {
 
 using app::ChannelMode;
+constexpr auto kStartAlignment = static_cast<std::uint8_t>(CommandCode::start_alignment);
 
 // The firmware on a bus; cycle k ends at k * 10 ms.
 struct Bench {
   testing::ManualClock clock;
   testing::RestSource source;
   testing::FixedCanBus bus;
-  app::FirmwareApp app{testing::resting_config(), {clock, source, nullptr, nullptr, nullptr, &bus}};
+  app::FirmwareApp app;
   int cycle = 0;
   std::vector<CommandAck> acks;
 
-  Bench() { EXPECT_TRUE(app.init().ok); }
+  explicit Bench(const app::FirmwareConfig& cfg = testing::resting_config())
+      : app(cfg, {clock, source, nullptr, nullptr, nullptr, &bus}) {
+    EXPECT_TRUE(app.init().ok);
+  }
   ChannelMode mode() const { return app.output().autonomous.mode; }
   void run_to(int last_cycle) {
     while (cycle < last_cycle) {
@@ -35,6 +39,13 @@ struct Bench {
       for (std::size_t i = 0; i < bus.sent_count; ++i)
         if (bus.sent[i].id == message_spec(MessageId::command_ack).can_id) acks.push_back(testing::decoded_ack(bus.sent[i]));
     }
+  }
+  // The alignment runs up to the cycle before first_cycle and the channel navigates from it on.
+  void expect_navigation_from(int first_cycle) {
+    run_to(first_cycle - 1);
+    EXPECT_EQ(mode(), ChannelMode::align) << "cycle " << cycle;
+    run_to(first_cycle);
+    EXPECT_EQ(mode(), ChannelMode::gyro) << "cycle " << cycle;
   }
   // Sends one frame in the next cycle and returns the one ACK it got.
   CommandAck command(const hal::CanFrame& frame) {
@@ -48,47 +59,51 @@ struct Bench {
 
 TEST(AppCommands, WithoutACommandTheAlignmentEndsTenSecondsAfterPowerUp) {
   Bench b;
-  b.run_to(999);
-  EXPECT_EQ(b.mode(), ChannelMode::align);
-  b.run_to(1000);
-  EXPECT_EQ(b.mode(), ChannelMode::gyro);
+  b.expect_navigation_from(1000);
   EXPECT_TRUE(b.acks.empty());  // no command, no ACK
 }
 
 TEST(AppCommands, StartAlignmentOnTheGroundIsAcknowledgedAndRestartsTheAlignment) {
   Bench b;
   b.run_to(499);
-  const CommandAck ack = b.command(encode_command({CommandCode::start_alignment, 12, 0}));  // cycle 500, t = 5 s
-  EXPECT_TRUE(ack.accepted);
-  EXPECT_EQ(ack.reason, RefusalReason::none);
-  EXPECT_EQ(ack.command, static_cast<std::uint8_t>(CommandCode::start_alignment));
-  EXPECT_EQ(ack.sequence, 12);
-  EXPECT_EQ(ack.next_sequence, 13);
+  // cycle 500, t = 5 s
+  testing::expect_ack(b.command(encode_command({CommandCode::start_alignment, 12, 0})),
+                      {kStartAlignment, 12, true, RefusalReason::none, 13});
   // The rest is timed from the command: 10 s from t = 5 s.
-  b.run_to(1499);
-  EXPECT_EQ(b.mode(), ChannelMode::align);
-  b.run_to(1500);
-  EXPECT_EQ(b.mode(), ChannelMode::gyro);
+  b.expect_navigation_from(1500);
 }
 
 TEST(AppCommands, ResetOnTheGroundRestartsTheAlignmentToo) {
   Bench b;
   b.run_to(299);
   EXPECT_TRUE(b.command(encode_command({CommandCode::reset, 0, kResetKey})).accepted);  // t = 3 s
-  b.run_to(1299);
-  EXPECT_EQ(b.mode(), ChannelMode::align);
-  b.run_to(1300);
-  EXPECT_EQ(b.mode(), ChannelMode::gyro);
+  b.expect_navigation_from(1300);
+}
+
+TEST(AppCommands, ResetAlsoRestartsTheHybridRateSwitchAndStartAlignmentDoesNot) {
+  app::FirmwareConfig cfg = testing::resting_config();
+  cfg.abins.enabled = true;
+  Bench b(cfg);
+  b.source.health = sensing::kImuSaturated;  // the x-gyro out of range: the switch takes ABINS
+  b.run_to(10);
+  b.source.health = 0;
+  b.run_to(200);  // back to the gyro after the dwell, at rest
+  ASSERT_EQ(b.app.rate_switch().switch_count(), 2u);
+  ASSERT_GT(b.app.rate_switch().time_in_abins_s(), 0.0);
+  EXPECT_TRUE(b.command(encode_command({CommandCode::start_alignment, 0, 0})).accepted);
+  EXPECT_EQ(b.app.rate_switch().switch_count(), 2u);
+  EXPECT_TRUE(b.command(encode_command({CommandCode::reset, 1, kResetKey})).accepted);
+  EXPECT_EQ(b.app.rate_switch().switch_count(), 0u);
+  EXPECT_EQ(b.app.rate_switch().time_in_abins_s(), 0.0);
+  EXPECT_EQ(b.app.rate_switch().source(), abins::RateSource::gyro);
 }
 
 TEST(AppCommands, StartAlignmentWhileNavigatingIsRefusedAsInFlight) {
   Bench b;
   b.run_to(1100);
   ASSERT_EQ(b.mode(), ChannelMode::gyro);
-  const CommandAck ack = b.command(encode_command({CommandCode::start_alignment, 1, 0}));
-  EXPECT_FALSE(ack.accepted);
-  EXPECT_EQ(ack.reason, RefusalReason::in_flight);
-  EXPECT_EQ(ack.next_sequence, 2);
+  testing::expect_ack(b.command(encode_command({CommandCode::start_alignment, 1, 0})),
+                      {kStartAlignment, 1, false, RefusalReason::in_flight, 2});
   b.run_to(1110);
   EXPECT_EQ(b.mode(), ChannelMode::gyro);
   // A reset is refused in flight just the same.
@@ -106,31 +121,19 @@ TEST(AppCommands, ABadChecksumAndAReplayedSequenceAreRefusedAndNotExecuted) {
   b.run_to(299);
   hal::CanFrame corrupted = encode_command({CommandCode::start_alignment, 5, 0});
   corrupted.data[2] ^= 0x01;  // the argument byte: 1, a valid-looking frame apart from its CRC
-  const CommandAck bad = b.command(corrupted);
-  EXPECT_FALSE(bad.accepted);
-  EXPECT_EQ(bad.reason, RefusalReason::bad_checksum);
-  EXPECT_EQ(bad.next_sequence, 5);
+  testing::expect_ack(b.command(corrupted), {kStartAlignment, 5, false, RefusalReason::bad_checksum, 5});
   b.run_to(399);
-  const CommandAck replay = b.command(first);
-  EXPECT_FALSE(replay.accepted);
-  EXPECT_EQ(replay.reason, RefusalReason::bad_sequence);
-  EXPECT_EQ(replay.sequence, 3);
-  EXPECT_EQ(replay.next_sequence, 5);
+  testing::expect_ack(b.command(first), {kStartAlignment, 3, false, RefusalReason::bad_sequence, 5});
   // Neither restarted the rest: it still ends 10 s after the command of t = 2 s.
-  b.run_to(1199);
-  EXPECT_EQ(b.mode(), ChannelMode::align);
-  b.run_to(1200);
-  EXPECT_EQ(b.mode(), ChannelMode::gyro);
+  b.expect_navigation_from(1200);
 }
 
 TEST(AppCommands, SetModeIsRefusedAsUnsupported) {
   Bench b;
   b.run_to(99);
-  const CommandAck ack = b.command(encode_command({CommandCode::set_mode, 0, 1}));
-  EXPECT_FALSE(ack.accepted);
-  EXPECT_EQ(ack.reason, RefusalReason::unsupported);
-  b.run_to(1000);
-  EXPECT_EQ(b.mode(), ChannelMode::gyro);  // and the alignment was not touched
+  testing::expect_ack(b.command(encode_command({CommandCode::set_mode, 0, 1})),
+                      {static_cast<std::uint8_t>(CommandCode::set_mode), 0, false, RefusalReason::unsupported, 1});
+  b.expect_navigation_from(1000);  // the alignment was not touched
 }
 
 }  // namespace

@@ -16,4 +16,13 @@ inline CommandAck decoded_ack(const hal::CanFrame& frame) {
           static_cast<RefusalReason>(u.values[3]), static_cast<std::uint8_t>(u.values[4])};
 }
 
+// Every field of the ACK as expected.
+inline void expect_ack(const CommandAck& got, const CommandAck& want) {
+  EXPECT_EQ(got.command, want.command);
+  EXPECT_EQ(got.sequence, want.sequence);
+  EXPECT_EQ(got.accepted, want.accepted);
+  EXPECT_EQ(got.reason, want.reason) << to_string(got.reason);
+  EXPECT_EQ(got.next_sequence, want.next_sequence);
+}
+
 }  // namespace hins::telemetry::testing

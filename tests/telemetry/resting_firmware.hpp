@@ -16,8 +16,10 @@ class RestSource final : public sensing::CycleSampleSource {
     s.t_us = t_us;
     s.dt_us = 10000;
     s.acc_mps2 = {0.0, 0.0, -9.81};
+    s.health = health;
     return true;
   }
+  std::uint32_t health = 0;  // sensing::SampleHealth bits every sample carries
 };
 
 inline app::FirmwareConfig resting_config() {

@@ -15,6 +15,7 @@
 #include "hins/sim/csv.hpp"
 #include "hins/sim/solution_assembler.hpp"
 #include "telemetry_stream.hpp"
+#include "tlm_run.hpp"
 
 namespace hins::sim {
 namespace {
@@ -23,23 +24,10 @@ using telemetry::Channel;
 using telemetry::TelemetryInput;
 using telemetry::testing::kRad;
 using telemetry::testing::ManualClock;
+using testing::tlm;
+using testing::TlmRun;
 
 namespace fs = std::filesystem;
-
-struct TlmRun {
-  int rc = 0;
-  std::string out, err;
-};
-
-TlmRun tlm(const std::vector<std::string>& args, bool refresh = false, const std::string& stdin_text = "") {
-  std::istringstream in(stdin_text);
-  std::ostringstream out, err;
-  TlmRun r;
-  r.rc = run_tlm(args, in, out, err, refresh);
-  r.out = out.str();
-  r.err = err.str();
-  return r;
-}
 
 // A folder of this test process's files, removed when the process ends.
 fs::path scratch(const std::string& name) {

@@ -3,16 +3,15 @@
 // bus answers them and the candump of that bus tells the story.
 #include <gtest/gtest.h>
 
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "hins/app/firmware_app.hpp"
 #include "hins/sim/candump.hpp"
 #include "hins/sim/telemetry_monitor.hpp"
-#include "hins/sim/tlm_cli.hpp"
 #include "resting_firmware.hpp"
 #include "telemetry_stream.hpp"
+#include "tlm_run.hpp"
 
 namespace hins::sim {
 namespace {
@@ -21,20 +20,8 @@ using telemetry::CommandAck;
 using telemetry::CommandCode;
 using telemetry::RefusalReason;
 
-struct TlmRun {
-  int rc = 0;
-  std::string out, err;
-};
-
-TlmRun tlm(const std::vector<std::string>& args, const std::string& stdin_text = "") {
-  std::istringstream in(stdin_text);
-  std::ostringstream out, err;
-  TlmRun r;
-  r.rc = run_tlm(args, in, out, err, false);
-  r.out = out.str();
-  r.err = err.str();
-  return r;
-}
+using testing::tlm;
+using testing::TlmRun;
 
 // hins-tlm --command's output read back as the frame cansend would put on the bus.
 hal::CanFrame command_from_tlm(const std::vector<std::string>& args) {
@@ -102,10 +89,11 @@ TEST(TlmCommands, AGroundStationsCommandsAreAnsweredOnTheSimulatedBus) {
     for (const hal::CanFrame& f : bus.take_sent()) log += format_candump_line(f.time_us, "can0", f) + "\n";
   }
   EXPECT_EQ(app.output().autonomous.mode, app::ChannelMode::gyro);
-  const TlmRun r = tlm({"--once", "-"}, log);
+  const TlmRun r = tlm({"--once", "-"}, false, log);
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.out.find("2.000000 HINS_COMMAND: start_alignment seq 0 argument 0x00000000\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("2.000000 HINS_COMMAND_ACK: start_alignment seq 0 accepted, next 1\n"), std::string::npos);
+  EXPECT_NE(r.out.find("13.000000 HINS_COMMAND: start_alignment seq 1 argument 0x00000000\n"), std::string::npos);
   EXPECT_NE(r.out.find("13.000000 HINS_COMMAND_ACK: start_alignment seq 1 refused (in_flight), next 2\n"),
             std::string::npos);
   EXPECT_NE(r.out.find("events: crc 0, length 0, counter 0, gap 0, stale tov 0"), std::string::npos);

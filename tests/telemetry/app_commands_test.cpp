@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hins/app/firmware_app.hpp"
+#include "hins/test/scoped_no_alloc.hpp"
 #include "decoded_ack.hpp"
 #include "resting_firmware.hpp"
 #include "telemetry_stream.hpp"
@@ -126,6 +127,21 @@ TEST(AppCommands, ABadChecksumAndAReplayedSequenceAreRefusedAndNotExecuted) {
   testing::expect_ack(b.command(first), {kStartAlignment, 3, false, RefusalReason::bad_sequence, 5});
   // Neither restarted the rest: it still ends 10 s after the command of t = 2 s.
   b.expect_navigation_from(1200);
+}
+
+TEST(AppCommands, ACycleThatServicesACommandAllocatesNothing) {
+  Bench b;
+  b.run_to(100);
+  b.bus.clear();
+  b.bus.queue(encode_command({CommandCode::start_alignment, 0, 0}));
+  b.clock.now = 101 * 10000;
+  {
+    hins::test::ScopedNoAlloc no_alloc;  // fails the test on any allocation in the scope
+    b.app.run_cycle({b.clock.now, 0});
+  }
+  ASSERT_GT(b.bus.sent_count, 0u);
+  testing::expect_ack(testing::decoded_ack(b.bus.sent[b.bus.sent_count - 1]),
+                      {kStartAlignment, 0, true, RefusalReason::none, 1});
 }
 
 TEST(AppCommands, SetModeIsRefusedAsUnsupported) {

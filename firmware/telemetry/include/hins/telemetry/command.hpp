@@ -1,9 +1,11 @@
 #pragma once
 // Commands from the ground (frame COMMAND) and their acknowledgement (COMMAND_ACK). A command
 // is executed only if its frame is intact (8 bytes, CRC-8 over identifier and data), its
-// sequence number is the one expected, the command is known and one the firmware carries out,
-// its argument is valid, and the vehicle is on the ground. Every command frame is answered by exactly one ACK that says accepted, or
-// refused and why. The protocol is stop-and-wait: send, wait for the ACK, send the next.
+// sequence number is the one expected, the command is known and one the caller carries out,
+// its argument is valid, and the vehicle is on the ground (checked in that order; the caller
+// states the last two in CommandConditions). Every command frame is answered by exactly one
+// ACK that says accepted, or refused and why. The protocol is stop-and-wait: send, wait for
+// the ACK, send the next.
 //
 // Sequence numbers: the first intact command after start-up sets the sequence; after that each
 // command must carry the previous one's + 1 (mod 256). A command that was answered (accepted or

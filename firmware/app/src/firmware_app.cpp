@@ -115,10 +115,11 @@ void FirmwareApp::alignment() {
     return;
   }
   alignment_.add(increment_);
-  // The rest ends duration_s after power-up (t = 0 on the firmware clock), however late the
-  // first sample came (the sensors' self-tests take time): levelling must not see the launch.
+  // The rest ends duration_s after its start (power-up, t = 0 on the firmware clock, or a ground
+  // command), however late the first sample came (the sensors' self-tests take time):
+  // levelling must not see the launch.
   const auto align_us = static_cast<std::int64_t>(cfg_.alignment.duration_s * 1e6 + 0.5);
-  if (sample_.t_us < align_us) return;
+  if (sample_.t_us < alignment_start_us_ + align_us) return;
   const AlignmentConfig& a = cfg_.alignment;
   // Too few samples at rest to level (sensors late or missing): refuse to navigate rather
   // than level on the launch.
@@ -328,6 +329,36 @@ void FirmwareApp::telemetry() {
   in.identity.version_minor = 1;
   in.identity.version_patch = 0;
   telemetry_.send_due(in);
+  // Ground commands are judged on the in_flight the MODE frame reports; set_mode is refused as
+  // unsupported (forcing an attitude source would outlast the ground and override the switch).
+  const telemetry::CommandConditions conditions{
+      !in.in_flight, telemetry::command_bit(telemetry::CommandCode::start_alignment) |
+                         telemetry::command_bit(telemetry::CommandCode::reset)};
+  if (const auto command = telemetry_.service_commands(conditions)) execute(*command);
+}
+
+// An accepted ground command (docs/telemetry.md), on the ground only (before the launch). The
+// alignment restarts at rest from now, and with it both channels and the flight modes (which
+// pass the stored built-in test again and clear a fault latched on the ground); reset also
+// restarts the hybrid switch (its state and switch counters, checked at init()). The input
+// counters stay: they count since power-up, and receivers take differences.
+void FirmwareApp::execute(const telemetry::Command& command) {
+  switch (command.code) {
+    case telemetry::CommandCode::reset:
+      static_cast<void>(rate_switch_.init(cfg_.abins));
+      [[fallthrough]];
+    case telemetry::CommandCode::start_alignment:
+      alignment_.reset();
+      autonomous_mode_ = ChannelMode::align;
+      alignment_start_us_ = cycle_end_us_;
+      corrected_.stop();
+      last_fix_used_us_ = -1;
+      handed_over_ = false;
+      alt_loop_.reset(cfg_.altitude_aiding);
+      modes_.reset(cfg_.modes, cycle_end_us_);
+      return;
+    case telemetry::CommandCode::set_mode: return;  // not in the executable set above
+  }
 }
 
 }  // namespace hins::app

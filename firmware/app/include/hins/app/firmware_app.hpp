@@ -102,6 +102,7 @@ class FirmwareApp {
   void nav_autonomous();
   void publish();
   void telemetry();
+  void execute(const telemetry::Command& command);
 
   bool aligning() const { return autonomous_mode_ == ChannelMode::align; }
   bool gnss_valid() const;
@@ -120,6 +121,7 @@ class FirmwareApp {
   nav::ImuIncrement autonomous_increment_{};  // ω_x from the hybrid switch
 
   nav::StaticAlignment alignment_;
+  std::int64_t alignment_start_us_ = 0;  // power-up, or the last start_alignment/reset command
   nav::NavState levelled_;  // the alignment's result, both channels start from it
 
   fusion::CorrectedChannel corrected_;

@@ -27,6 +27,7 @@ FirmwareApp::FirmwareApp(const FirmwareConfig& cfg, const FirmwarePorts& ports)
       ports_(ports),
       tasks_(task_table()),
       scheduler_(tasks_, ports.clock, 1000000u / cfg.cycle_us, ports.task_observer),
+      roll_(cfg.roll),
       telemetry_(ports.can != nullptr ? *ports.can : static_cast<hal::CanBus&>(no_bus_)) {}
 
 ConfigCheck FirmwareApp::init() {
@@ -39,6 +40,7 @@ ConfigCheck FirmwareApp::init() {
   const abins::AbinsCheck a = rate_switch_.init(cfg_.abins);
   if (!a.ok()) return {false, "abins.geometry", abins::to_string(a.rule)};
   alignment_.reset();
+  roll_.reset();
   autonomous_mode_ = ChannelMode::align;
   return {};
 }
@@ -96,7 +98,8 @@ void FirmwareApp::nav_autonomous() {
     }
     return;
   }
-  autonomous_.update(autonomous_increment_);
+  autonomous_.update(roll_.condition(autonomous_increment_));
+  roll_.correct(sample_, autonomous_.state().v_ned_mps, autonomous_.mutable_state());
   autonomous_mode_ = rate_.source == abins::RateSource::abins ? ChannelMode::abins : ChannelMode::gyro;
 }
 

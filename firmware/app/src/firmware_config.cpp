@@ -14,6 +14,9 @@ ConfigCheck check_config(const FirmwareConfig& cfg) {
   if (!(std::fabs(a.lon_rad) <= kPi)) return {false, "alignment.lon", "[-180, 180] deg"};
   if (!(a.h_m >= -1000.0 && a.h_m <= 100000.0)) return {false, "alignment.h_m", "[-1000, 100000] m"};
   if (!(std::fabs(a.yaw_rad) <= 2 * kPi)) return {false, "alignment.yaw", "[-360, 360] deg"};
+  // The roll block names its own field (without the "roll." prefix: no strings are built here).
+  const roll::RollConfigCheck r = roll::check_config(cfg.roll);
+  if (!r.ok) return {false, r.field, r.allowed};
   return {};
 }
 

@@ -124,6 +124,7 @@ LockstepResult LockstepRunner::run() {
     for (std::size_t i = 0; i < firmware->fix_count(); ++i) logs_.gnss(firmware->fix(i));  // as decoded
     for (const auto& a : in.alts) logs_.alt(a);
     if (out.sample_ok) logs_.nav(out);  // a cycle without a sample does not advance the solution
+    if (out.sample_ok) logs_.roll_corrections(firmware->roll_correction().result());
     if (in.truth) {
       logs_.truth(*in.truth);
       recent_truth.emplace_back(t_us, *in.truth);
@@ -155,6 +156,9 @@ LockstepResult LockstepRunner::run() {
   r.abins_enabled = fw_.abins.enabled;
   r.abins_switch_count = firmware->rate_switch().switch_count();
   r.abins_time_in_abins_s = firmware->rate_switch().time_in_abins_s();
+  r.roll_method = roll::to_string(fw_.roll.method);
+  r.roll_corrections = firmware->roll_correction().corrections();
+  r.roll_rejected = firmware->roll_correction().rejected();
   r.distance_m = provider_.distance_m();
   std::optional<ChannelErrorSummary>* outs[3] = {&r.corrected, &r.autonomous, &r.selected};
   for (std::size_t c = 0; c < 3; ++c)

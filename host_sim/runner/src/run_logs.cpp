@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "hins/sim/lockstep_runner.hpp"
+#include "hins/sim/number_text.hpp"
+#include "hins/sim/output_error.hpp"
 
 namespace hins::sim {
 namespace {
@@ -66,7 +68,12 @@ RunLogs::RunLogs(const std::filesystem::path& dir, bool record_inputs, bool chip
       corrected_err_(dir / "errors_corrected.csv", error_columns()),
       autonomous_err_(dir / "errors_autonomous.csv", error_columns()),
       candump_(dir / "telemetry.candump"),
+      roll_file_(dir / "roll_corrections.csv"),
+      roll_(roll_file_, std::ios::binary | std::ios::trunc),
       chip_axes_(chip_axes) {
+  if (!roll_) throw OutputError(roll_file_.string() + ": cannot open for writing");
+  roll_ << "t_extremum,t_applied,channel,kind,roll_before_deg,roll_after_deg,innovation_deg,accepted,reason,std_deg,"
+           "amplitude_mps2\n";
   if (!record_inputs) return;
   sensors_.emplace(dir / "sensors.csv",
                    chip_axes ? with(columns::sensors(), columns::sensors_optional()) : columns::sensors());
@@ -120,6 +127,31 @@ void RunLogs::errors(const app::NavOutput& out, const NavRow& truth) {
   write_error(autonomous_err_, out.autonomous, out.t_us, truth);
 }
 
+void RunLogs::roll_corrections(const roll::RollCorrectionResult& r) {
+  for (int i = 0; i < r.record_count; ++i) {
+    const roll::RollCorrectionRecord& c = r.records[static_cast<std::size_t>(i)];
+    std::string& l = roll_line_;
+    l.clear();
+    append_number(l, seconds(c.t_extremum_us));
+    l += ',';
+    append_number(l, seconds(c.t_applied_us));
+    l += std::string(",") + roll::to_string(c.channel) + "," + roll::to_string(c.kind) + ",";
+    append_number(l, c.roll_before_rad * kRadToDeg);
+    l += ',';
+    append_number(l, c.roll_after_rad * kRadToDeg);
+    l += ',';
+    append_number(l, c.innovation_rad * kRadToDeg);
+    l += c.accepted ? ",1," : ",0,";
+    l += roll::to_string(c.reason);
+    l += ',';
+    append_number(l, c.std_rad * kRadToDeg);
+    l += ',';
+    append_number(l, c.amplitude_mps2);
+    l += '\n';
+    roll_ << l;
+  }
+}
+
 void RunLogs::close() {
   for (auto* w : {&sensors_, &gnss_, &alt_, &truth_})
     if (*w) (*w)->close();
@@ -129,6 +161,10 @@ void RunLogs::close() {
   corrected_err_.close();
   autonomous_err_.close();
   candump_.close();
+  if (roll_.is_open()) {
+    roll_.close();
+    if (roll_.fail()) throw OutputError(roll_file_.string() + ": could not be written completely");
+  }
 }
 
 }  // namespace hins::sim

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <initializer_list>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
 #include "hins/app/firmware_app.hpp"
+#include "hins/roll/roll_correction_config.hpp"
 #include "hins/sim/config_document.hpp"
 #include "hins/sim/scenario_catalog.hpp"
 
@@ -18,6 +21,7 @@ constexpr double kG0 = 9.80665;
 constexpr double kMicroG = 1e-6 * kG0;
 constexpr double kDegPerHour = kDeg / 3600.0;
 constexpr double kBig = 1e9;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::filesystem::path scenario_dir() {
   if (const char* env = std::getenv("HINS_SCENARIO_DIR")) return env;
@@ -157,6 +161,53 @@ app::FirmwareConfig parse_firmware(ConfigTable f, ConfigTable ab, const Trajecto
   return fw;
 }
 
+// names: roll::to_string's spellings of the enumerators allowed.
+template <class E>
+E roll_enum(ConfigTable& c, const char* key, E def, std::initializer_list<std::string_view> names) {
+  E out = def;
+  if (!roll::from_string(c.string(key, roll::to_string(def), names), out))
+    throw std::logic_error(std::string("roll_correction.") + key + ": a name roll::from_string does not know");
+  return out;
+}
+
+// [roll_correction]: the autonomous channel's roll block (docs/roll-correction.md). Off unless
+// configured; angles and rates in degrees here, radians in the firmware.
+roll::RollCorrectionConfig parse_roll_correction(ConfigTable c) {
+  roll::RollCorrectionConfig r = app::FirmwareConfig::roll_correction_off();
+  r.method = roll_enum(c, "method", r.method, {"off", "seed", "refined"});
+  r.source = roll_enum(c, "source", r.source, {"redundant_radial", "redundant_opposite", "redundant_pairs", "imu"});
+  r.axes = roll_enum(c, "axes", r.axes, {"y", "z", "both"});
+  r.min_spin_rate_radps = c.number("min_spin_rate_dps", r.min_spin_rate_radps / kDeg, {1, 1e5}) * kDeg;
+  r.max_spin_rate_radps = c.number("max_spin_rate_dps", r.max_spin_rate_radps / kDeg, {1, 1e5}) * kDeg;
+  r.min_modulation_mps2 = c.number("min_modulation_mps2", r.min_modulation_mps2, {0, 1000});
+  r.hysteresis_mps2 = c.number("hysteresis_mps2", r.hysteresis_mps2, {1e-6, 1000});
+  r.max_modulation_change = c.number("max_modulation_change", r.max_modulation_change, {1e-6, 100});
+  r.saturation_mps2 = c.number("saturation_mps2", r.saturation_mps2, {1e-3, kInf});
+  r.group_delay_s = c.number("group_delay_s", r.group_delay_s, {0, 0.01});
+  r.min_expected_lift_mps2 = c.number("min_expected_lift_mps2", r.min_expected_lift_mps2, {0, 1000});
+  r.max_lift_mismatch = c.number("max_lift_mismatch", r.max_lift_mismatch, {1e-6, 100});
+  r.max_lift_variation = c.number("max_lift_variation", r.max_lift_variation, {1e-6, 100});
+  r.model_mean_drift = c.boolean("model_mean_drift", r.model_mean_drift);
+  r.max_half_window = static_cast<int>(c.integer("max_half_window", r.max_half_window, roll::kMinHalfWindow,
+                                                 roll::kMaxHalfWindow));
+  r.max_fit_residual_mps2 = c.number("max_fit_residual_mps2", r.max_fit_residual_mps2, {1e-6, 1000});
+  r.max_extremum_offset_rad = c.number("max_extremum_offset_deg", r.max_extremum_offset_rad / kDeg, {1e-3, 180}) * kDeg;
+  r.measurement_variance_inflation =
+      c.number("measurement_variance_inflation", r.measurement_variance_inflation, {1, 1e6});
+  r.min_measurement_std_rad = c.number("min_measurement_std_deg", r.min_measurement_std_rad / kDeg, {1e-9, 10}) * kDeg;
+  ConfigTable f = c.table("fuser");
+  roll::RollFuserConfig& u = r.fuser;
+  u.initial_roll_std_rad = f.number("initial_roll_std_deg", u.initial_roll_std_rad / kDeg, {1e-6, 1000}) * kDeg;
+  u.initial_scale_std = f.number("initial_scale_std", u.initial_scale_std, {1e-9, 1});
+  u.roll_noise_rad_rtsec = f.number("roll_noise_deg_rtsec", u.roll_noise_rad_rtsec / kDeg, {0, 100}) * kDeg;
+  u.scale_noise_per_rtsec = f.number("scale_noise_per_rtsec", u.scale_noise_per_rtsec, {0, 1});
+  u.estimate_scale = f.boolean("estimate_scale", u.estimate_scale);
+  u.scale_feedback = roll_enum(f, "scale_feedback", u.scale_feedback, {"attitude", "increment"});
+  u.innovation_gate_sigma = f.number("innovation_gate_sigma", u.innovation_gate_sigma, {0.1, 1e6});
+  u.reacquire_after = static_cast<int>(f.integer("reacquire_after", u.reacquire_after, 1, 1000000));
+  return r;
+}
+
 TaskCostModel parse_cost_model(ConfigTable c) {
   // Simulated cost of one run of each task (docs/scheduler.md says where the defaults come from).
   TaskCostModel m;
@@ -225,10 +276,14 @@ Scenario load_scenario(const std::string& name_or_path, const std::vector<std::s
   // [abins] is the name for the hybrid switch's keys (abins.enabled, abins.switch_dps).
   s.firmware = parse_firmware(root.table("firmware"), root.table("abins"), s.trajectory.start,
                               s.sensors.redundant.nominal.channels[0].rho_b_m.norm());
+  s.firmware.roll = parse_roll_correction(root.table("roll_correction"));
   s.cost_model = parse_cost_model(root.table("sim").table("task_cost"));
   doc.finish();
   checked(s.file, "trajectory", [&] { validate(s.trajectory); return 0; });
   checked(s.file, "sensors", [&] { validate(s.sensors); return 0; });
+  // The roll block's own check first: its field names lack the table's prefix.
+  const roll::RollConfigCheck rc = roll::check_config(s.firmware.roll);
+  if (!rc.ok) throw InputError(s.file.string() + ": roll_correction." + rc.field + ": must be " + rc.allowed);
   const app::ConfigCheck fw = app::check_config(s.firmware);
   if (!fw.ok) throw InputError(s.file.string() + ": firmware." + fw.field + ": must be " + fw.allowed);
   return s;

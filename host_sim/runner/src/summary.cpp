@@ -76,6 +76,7 @@ nlohmann::ordered_json summary_json(const SummaryContext& ctx, const LockstepRes
   j["abins"] = {{"enabled", r.abins_enabled},
                 {"switch_count", r.abins_switch_count},
                 {"time_in_abins_s", number_or_null(r.abins_time_in_abins_s)}};
+  j["roll"] = {{"method", r.roll_method}, {"corrections", r.roll_corrections}, {"rejected", r.roll_rejected}};
   j["inputs"] = {{"samples", r.inputs.samples},
                  {"missing_samples", r.inputs.missing_samples},
                  {"unhealthy_samples", r.inputs.unhealthy_samples},

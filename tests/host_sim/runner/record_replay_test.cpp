@@ -47,14 +47,19 @@ void expect_replay_identical(const std::string& scenario, const std::vector<std:
   rep.out = (dir / "replay").string();
   ASSERT_EQ(hins::sim::command_replay(rep), 0);
 
-  for (const char* f : {"nav_corrected.csv", "nav_autonomous.csv", "nav_selected.csv"}) {
+  for (const char* f : {"nav_corrected.csv", "nav_autonomous.csv", "nav_selected.csv", "roll_corrections.csv"}) {
     const std::string a = slurp(dir / "run" / f), b = slurp(dir / "replay" / f);
-    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_FALSE(a.empty()) << f;  // roll_corrections.csv: the header at least
     EXPECT_TRUE(a == b) << f << " differs between run and replay";
   }
   // The autonomous channel navigated: the comparison above compared real rows.
   const std::string nav = slurp(dir / "run" / "nav_autonomous.csv");
   EXPECT_GT(std::count(nav.begin(), nav.end(), '\n'), 3000);
+}
+
+TEST(RecordReplay, RollCorrectionsReplayByteIdentical) {
+  // seed runs the refined roll correction; the seed's own method, too, depends only on the samples.
+  expect_replay_identical("seed", {"scenario.duration_s=40", "roll_correction.method=seed"});
 }
 
 TEST(RecordReplay, ExactSamplesReplayByteIdentical) {

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 
+#include "hins/app/autonomous_roll_correction.hpp"
 #include "hins/app/firmware_config.hpp"
 #include "hins/app/nav_output.hpp"
 #include "hins/hal/can.hpp"
@@ -66,6 +67,8 @@ class FirmwareApp {
   const InputCounters& inputs() const { return inputs_; }
   const sched::CyclicExecutive& scheduler() const { return scheduler_; }
   const abins::HybridRateSwitch& rate_switch() const { return rate_switch_; }
+  // The autonomous channel's roll correction; its result() is the last cycle's (when output().sample_ok).
+  const AutonomousRollCorrection& roll_correction() const { return roll_; }
 
  private:
   // The task table: rate groups in execution order (see task_table() in firmware_app.cpp).
@@ -98,6 +101,7 @@ class FirmwareApp {
 
   nav::StaticAlignment alignment_;
   nav::Strapdown autonomous_;
+  AutonomousRollCorrection roll_;
   ChannelMode autonomous_mode_ = ChannelMode::align;
 
   std::array<sensing::GnssFix, kMaxFixesPerCycle> fixes_{};

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "hins/abins/hybrid_rate_switch.hpp"
+#include "hins/roll/roll_correction_config.hpp"
 
 namespace hins::app {
 
@@ -23,6 +24,15 @@ struct FirmwareConfig {
   // The autonomous channel's roll-axis rate: x-gyro below abins.switch_dps, the nine-accelerometer
   // block above it (docs/abins.md). enabled = false: the standard configuration, gyros only.
   abins::AbinsConfig abins;
+  // Roll correction of the autonomous channel from the lateral accelerometers' extrema
+  // (docs/roll-correction.md). Off unless configured: the standard INS has none.
+  roll::RollCorrectionConfig roll = roll_correction_off();
+
+  static roll::RollCorrectionConfig roll_correction_off() {
+    roll::RollCorrectionConfig c;
+    c.method = roll::RollCorrectionMethod::off;
+    return c;
+  }
 };
 
 struct ConfigCheck {

@@ -4,10 +4,12 @@
 // only. Numbers are written with round-trip precision so that replaying a run's own logs
 // reproduces its nav files byte for byte.
 #include <filesystem>
+#include <fstream>
 #include <optional>
 
 #include "hins/app/nav_output.hpp"
 #include "hins/hal/can.hpp"
+#include "hins/roll/roll_corrector.hpp"
 #include "hins/sim/candump.hpp"
 #include "hins/sim/csv.hpp"
 #include "hins/sim/nav_error_stats.hpp"
@@ -33,6 +35,8 @@ class RunLogs {
   void errors(const app::NavOutput& out, const NavRow& truth);
   // telemetry.candump: the CAN frames the firmware sent, for can-utils' canplayer and hins-tlm.
   void can_frame(const hal::CanFrame& f) { candump_.write(f); }
+  // roll_corrections.csv: one row per extremum the autonomous channel's roll block judged.
+  void roll_corrections(const roll::RollCorrectionResult& r);
   void close();
 
  private:
@@ -40,6 +44,10 @@ class RunLogs {
   CsvWriter corrected_, autonomous_, selected_;
   CsvWriter corrected_err_, autonomous_err_;
   CandumpWriter candump_;
+  // Three text columns (channel, kind, reason): more than CsvWriter's one, so written here.
+  std::filesystem::path roll_file_;
+  std::ofstream roll_;
+  std::string roll_line_;
   bool chip_axes_;
 };
 

@@ -3,3 +3,4 @@ hins_add_test(integration_device_path_test SOURCES device_path_test.cpp LIBS hin
 hins_add_test(integration_telemetry_roundtrip_test SOURCES telemetry_roundtrip_test.cpp LIBS hins_sim_cli)
 target_compile_definitions(integration_telemetry_roundtrip_test PRIVATE HINS_TLM_EXE="$<TARGET_FILE:hins-tlm>")
 add_dependencies(integration_telemetry_roundtrip_test hins-tlm)
+hins_add_test(integration_roll_correction_flight_test SOURCES roll_correction_flight_test.cpp LIBS hins_sim_cli TIMEOUT 300)

@@ -113,7 +113,8 @@ TEST(SeedFlightAccuracy, AbinsCutsTheAutonomousRollDriftAHundredfold) {
   // The seed's final experiment, roll correction off in both: seed (ABINS above 100 deg/s)
   // against seed-standard (gyros only), the first 150 s.
   const fs::path with = scratch("abins"), without = scratch("gyros_only");
-  hins::sim::RunArgs a{"seed", with.string(), {"scenario.duration_s=150"}, std::nullopt, false};
+  hins::sim::RunArgs a{"seed", with.string(), {"scenario.duration_s=150", "roll_correction.method=off"}, std::nullopt,
+                       false};
   hins::sim::RunArgs b{"seed-standard", without.string(), {"scenario.duration_s=150"}, std::nullopt, false};
   ASSERT_EQ(hins::sim::command_run(a), 0);
   ASSERT_EQ(hins::sim::command_run(b), 0);

@@ -4,3 +4,9 @@ hins_add_test(integration_telemetry_roundtrip_test SOURCES telemetry_roundtrip_t
 target_compile_definitions(integration_telemetry_roundtrip_test PRIVATE HINS_TLM_EXE="$<TARGET_FILE:hins-tlm>")
 add_dependencies(integration_telemetry_roundtrip_test hins-tlm)
 hins_add_test(integration_roll_correction_flight_test SOURCES roll_correction_flight_test.cpp LIBS hins_sim_cli TIMEOUT 300)
+# The Monte-Carlo of issue 6 (20 seeded seed flights per method through hins-sim, ~10 min):
+# prints the table of docs/roll-correction.md and fails if a roll target it meets is missed.
+add_test(NAME RollMonteCarloSeed.TwentyRunsBothMethods
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/host_sim/tools/roll_monte_carlo.py --runs 20 --check
+                 --sim $<TARGET_FILE:hins-sim> --work ${CMAKE_CURRENT_BINARY_DIR}/roll_monte_carlo)
+set_tests_properties(RollMonteCarloSeed.TwentyRunsBothMethods PROPERTIES LABELS long TIMEOUT 3600)

@@ -29,6 +29,7 @@ struct Bench {
 
   explicit Bench(const app::FirmwareConfig& cfg = testing::resting_config())
       : app(cfg, {clock, source, nullptr, nullptr, nullptr, &bus}) {
+    app.report_built_in_test(modes::all_tests_passed());
     EXPECT_TRUE(app.init().ok);
   }
   ChannelMode mode() const { return app.output().autonomous.mode; }
@@ -99,8 +100,9 @@ TEST(AppCommands, ResetAlsoRestartsTheHybridRateSwitchAndStartAlignmentDoesNot) 
   EXPECT_EQ(b.app.rate_switch().source(), abins::RateSource::gyro);
 }
 
-TEST(AppCommands, StartAlignmentWhileNavigatingIsRefusedAsInFlight) {
+TEST(AppCommands, StartAlignmentInFlightIsRefused) {
   Bench b;
+  b.source.launch_at_s = 10.5;  // launch detected at 10.7 s
   b.run_to(1100);
   ASSERT_EQ(b.mode(), ChannelMode::gyro);
   testing::expect_ack(b.command(encode_command({CommandCode::start_alignment, 1, 0})),

@@ -67,11 +67,13 @@ TEST(TlmMonitor, CommandsAndTheirAcknowledgementsAreEvents) {
 
 TEST(TlmCommands, AGroundStationsCommandsAreAnsweredOnTheSimulatedBus) {
   // The firmware on the simulated bus; the ground station sends start_alignment at 2 s (on the
-  // ground: the alignment restarts and ends at 12 s) and again at 13 s (navigating: refused).
+  // ground: the alignment restarts and ends at 12 s) and again at 13 s (launched at 12.5 s: refused).
   telemetry::testing::ManualClock clock;
   telemetry::testing::RestSource source;
   RecordingCanBus bus(clock);
+  source.launch_at_s = 12.5;
   app::FirmwareApp app(telemetry::testing::resting_config(), {clock, source, nullptr, nullptr, nullptr, &bus});
+  app.report_built_in_test(modes::all_tests_passed());
   ASSERT_TRUE(app.init().ok);
   std::string log;
   for (int k = 1; k <= 1400; ++k) {

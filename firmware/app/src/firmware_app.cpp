@@ -33,6 +33,7 @@ FirmwareApp::FirmwareApp(const FirmwareConfig& cfg, const FirmwarePorts& ports)
       ports_(ports),
       tasks_(task_table()),
       scheduler_(tasks_, ports.clock, 1000000u / cfg.cycle_us, ports.task_observer),
+      roll_(cfg.roll),
       telemetry_(ports.can != nullptr ? *ports.can : static_cast<hal::CanBus&>(no_bus_)) {}
 
 ConfigCheck FirmwareApp::init() {
@@ -45,6 +46,7 @@ ConfigCheck FirmwareApp::init() {
   const abins::AbinsCheck a = rate_switch_.init(cfg_.abins);
   if (!a.ok()) return {false, "abins.geometry", abins::to_string(a.rule)};
   alignment_.reset();
+  roll_.reset();
   autonomous_mode_ = ChannelMode::align;
   handed_over_ = false;
   corrected_.stop();
@@ -177,10 +179,14 @@ void FirmwareApp::nav_autonomous() {
     }
   }
   handed_over_ = modes_.launched() || !corrected_.running();
-  autonomous_.update(autonomous_increment_);
+  autonomous_.update(roll_.condition(autonomous_increment_));
   nav::NavState& s = autonomous_.mutable_state();
   for (std::size_t i = 0; i < alt_count_; ++i) (void)alt_loop_.add_sample(s, sample_.t_us, alts_[i]);
   alt_loop_.correct(s, sample_.t_us, autonomous_increment_.dt_s);
+  // The roll measurement's expected lift carries the Coriolis tilt 2 Omega x v (0.26 deg at
+  // 400 m/s), so its velocity's error tilts it: -0.00065 deg per m/s north. While GNSS is valid
+  // the corrected velocity gives it; the channel's own position and velocity still take no fix.
+  roll_.correct(sample_, gnss_valid() ? corrected_.state().v_ned_mps : s.v_ned_mps, s);
   autonomous_mode_ = rate_.source == abins::RateSource::abins ? ChannelMode::abins : ChannelMode::gyro;
 }
 
@@ -356,6 +362,7 @@ void FirmwareApp::execute(const telemetry::Command& command) {
       handed_over_ = false;
       alt_loop_.reset(cfg_.altitude_aiding);
       modes_.reset(cfg_.modes, cycle_end_us_);
+      roll_.reset();
       return;
     case telemetry::CommandCode::set_mode: return;  // not in the executable set above
   }

@@ -30,6 +30,9 @@ ConfigCheck check_config(const FirmwareConfig& cfg) {
   if (!(m.gnss_lost_after_s > 0.0 && m.gnss_lost_after_s <= 600.0)) return {false, "modes.gnss_lost_after_s", "(0, 600] s"};
   if (!(m.imu_lost_after_s >= 0.01 && m.imu_lost_after_s <= 10.0)) return {false, "modes.imu_lost_after_s", "[0.01, 10] s"};
   if (!(m.bit_timeout_s > 0.0 && m.bit_timeout_s <= 600.0)) return {false, "modes.bit_timeout_s", "(0, 600] s"};
+  // The roll block names its own field (without the "roll." prefix: no strings are built here).
+  const roll::RollConfigCheck r = roll::check_config(cfg.roll);
+  if (!r.ok) return {false, r.field, r.allowed};
   return {};
 }
 

@@ -104,6 +104,7 @@ nlohmann::ordered_json summary_json(const SummaryContext& ctx, const LockstepRes
   j["altitude_aiding"] = {{"enabled", r.altitude_aiding_enabled},
                           {"used", r.altitude_aiding.used},
                           {"rejected", r.altitude_aiding.rejected}};
+  j["roll"] = {{"method", r.roll_method}, {"corrections", r.roll_corrections}, {"rejected", r.roll_rejected}};
   j["inputs"] = {{"samples", r.inputs.samples},
                  {"missing_samples", r.inputs.missing_samples},
                  {"unhealthy_samples", r.inputs.unhealthy_samples},

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 
+#include "hins/app/autonomous_roll_correction.hpp"
 #include "hins/app/firmware_config.hpp"
 #include "hins/app/nav_output.hpp"
 #include "hins/hal/can.hpp"
@@ -81,6 +82,8 @@ class FirmwareApp {
   const fusion::UpdateResult& fix_result(std::size_t i) const { return fix_results_[i]; }
   const modes::FlightModeMachine& flight_modes() const { return modes_; }
   const nav::AltitudeAidingLoop& altitude_aiding() const { return alt_loop_; }
+  // The autonomous channel's roll correction; its result() is the last cycle's (when output().sample_ok).
+  const AutonomousRollCorrection& roll_correction() const { return roll_; }
 
  private:
   // The task table: rate groups in execution order (see task_table() in firmware_app.cpp).
@@ -132,6 +135,7 @@ class FirmwareApp {
   modes::FlightModeMachine modes_;
 
   nav::Strapdown autonomous_;
+  AutonomousRollCorrection roll_;
   ChannelMode autonomous_mode_ = ChannelMode::align;
   bool handed_over_ = false;  // the autonomous channel navigates on its own (after launch)
   nav::AltitudeAidingLoop alt_loop_;

@@ -8,6 +8,7 @@
 #include "hins/fusion/fusion_config.hpp"
 #include "hins/modes/flight_mode.hpp"
 #include "hins/nav/altitude_aiding_loop.hpp"
+#include "hins/roll/roll_correction_config.hpp"
 
 namespace hins::app {
 
@@ -42,6 +43,15 @@ struct FirmwareConfig {
   // The autonomous channel's vertical, aided by the altimeter (never by GNSS, never by truth).
   nav::AltitudeAidingConfig altitude_aiding;
   modes::FlightModeConfig modes;
+  // Roll correction of the autonomous channel from the lateral accelerometers' extrema
+  // (docs/roll-correction.md). Off unless configured: the standard INS has none.
+  roll::RollCorrectionConfig roll = roll_correction_off();
+
+  static roll::RollCorrectionConfig roll_correction_off() {
+    roll::RollCorrectionConfig c;
+    c.method = roll::RollCorrectionMethod::off;
+    return c;
+  }
 };
 
 struct ConfigCheck {

@@ -4,11 +4,13 @@
 // only. Numbers are written with round-trip precision so that replaying a run's own logs
 // reproduces its nav files byte for byte.
 #include <filesystem>
+#include <fstream>
 #include <optional>
 
 #include "hins/app/nav_output.hpp"
 #include "hins/fusion/gnss_ins_filter.hpp"
 #include "hins/hal/can.hpp"
+#include "hins/roll/roll_corrector.hpp"
 #include "hins/sim/candump.hpp"
 #include "hins/sim/csv.hpp"
 #include "hins/sim/fusion_consistency.hpp"
@@ -41,6 +43,8 @@ class RunLogs {
   void fusion_fix(const sensing::GnssFix& f, const fusion::UpdateResult& r, const NeesEpoch& nees);
   // telemetry.candump: the CAN frames the firmware sent, for can-utils' canplayer and hins-tlm.
   void can_frame(const hal::CanFrame& f) { candump_.write(f); }
+  // roll_corrections.csv: one row per extremum the autonomous channel's roll block judged.
+  void roll_corrections(const roll::RollCorrectionResult& r);
   void close();
 
  private:
@@ -49,6 +53,10 @@ class RunLogs {
   CsvWriter corrected_err_, autonomous_err_;
   CsvWriter fusion_;
   CandumpWriter candump_;
+  // Three text columns (channel, kind, reason): more than CsvWriter's one, so written here.
+  std::filesystem::path roll_file_;
+  std::ofstream roll_;
+  std::string roll_line_;
   bool chip_axes_;
 };
 

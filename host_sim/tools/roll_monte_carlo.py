@@ -30,11 +30,10 @@ STATS_FROM_S = 60.0
 # Issue 6's targets (from t = 60 s, each run): refined |signed mean roll error| <= 0.003 deg,
 # max <= 0.1 deg, horizontal position error <= 0.1 % of distance; the seed's roll bounded (half a
 # sample of spin at 370 deg/s, 1.85 deg, plus the lift tilt and the noise: 5 deg). Every miss is
-# printed; --check fails only on the ones this build meets (CHECKED). The per-run mean misses in
-# a few runs while the expected lift is formed with the channel's own velocity (docs/roll-correction.md),
-# the position target for reasons outside the roll block.
+# printed; --check fails only on the ones this build meets (CHECKED): the position target is
+# missed for reasons outside the roll block (docs/roll-correction.md, error budget).
 TARGETS = {"refined": {"roll_mean_deg": 0.003, "roll_max_deg": 0.1, "hpos_pct": 0.1}, "seed": {"roll_max_deg": 5.0}}
-CHECKED = {("refined", "roll_max_deg"), ("seed", "roll_max_deg")}
+CHECKED = {("refined", "roll_mean_deg"), ("refined", "roll_max_deg"), ("seed", "roll_max_deg")}
 MEAN_OVER_RUNS_BOUND = 0.003  # refined: |mean over the runs of the signed mean|, checked
 
 

@@ -108,4 +108,24 @@ TEST(TwoChannelsSeed, SelectedFollowsTheSeedsRuleThroughAnOutage) {
   EXPECT_EQ(path, (std::vector<std::string>{"align", "ready", "flight", "gnss_lost", "flight"}));
 }
 
+TEST(TwoChannelsSeed, TheStandardInsTakesTheCorrectedAttitudeWhileGnssIsValid) {
+  // Without ABINS and roll correction the autonomous roll runs away (0.36 deg/s): the selected
+  // attitude is then the corrected channel's while GNSS is valid (docs/navigation.md).
+  const fs::path dir = fs::path(::testing::TempDir()) / "hins_two_channels_standard";
+  fs::remove_all(dir);
+  hins::sim::RunArgs a{"seed-standard", dir.string(), {"scenario.duration_s=40"}, std::nullopt, false};
+  ASSERT_EQ(hins::sim::command_run(a), 0);
+  const CsvTable c = hins::sim::read_csv(dir / "nav_corrected.csv", hins::sim::columns::nav(), {}, 2);
+  const CsvTable au = hins::sim::read_csv(dir / "nav_autonomous.csv", hins::sim::columns::nav(), {}, 2);
+  const CsvTable s = hins::sim::read_csv(dir / "nav_selected.csv", hins::sim::columns::nav(), {}, 2);
+  int compared = 0;
+  for (std::size_t i = 0; i < s.rows.size(); ++i) {
+    if (s.rows[i][kT] < 12.0) continue;  // GNSS valid from the first fix on
+    ASSERT_EQ(s.rows[i][kRoll], c.rows[i][kRoll]) << "t = " << s.rows[i][kT];
+    ++compared;
+  }
+  EXPECT_GT(compared, 2500);
+  EXPECT_GT(std::fabs(au.rows.back()[kRoll] - c.rows.back()[kRoll]), 1.0);  // the autonomous roll has run away
+}
+
 }  // namespace

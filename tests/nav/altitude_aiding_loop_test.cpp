@@ -78,6 +78,29 @@ TEST(AltitudeAidingLoop, RefusesASampleFarFromTheSolution) {
   EXPECT_NEAR(ch.s.h_m, 1000.0, 1e-6);
 }
 
+TEST(AltitudeAidingLoop, AChannelFarOffForLongIsResetToTheAltimeter) {
+  // An INS whose height ran away (500 m off): every sample is refused for reacquire_after_s
+  // (2 s). For the first stale_after_s the loop still pulls towards the last sample it used,
+  // then it coasts; at 2 s the height is reset to the altimeter's and aiding resumes.
+  AltitudeAidingLoop loop;
+  loop.reset({});
+  VerticalChannel ch;
+  ch.s.h_m = 1000.0;
+  fly(ch, loop, 10.0, 1000.0);
+  ch.s.h_m = 1500.0;
+  fly(ch, loop, 1.9, 1000.0);
+  EXPECT_EQ(loop.counters().reacquisitions, 0u);
+  EXPECT_GT(ch.s.h_m, 1300.0);         // not reset yet
+  EXPECT_FALSE(loop.active(ch.t_us));  // stale: nothing used for over a second
+  fly(ch, loop, 0.2, 1000.0);
+  EXPECT_EQ(loop.counters().reacquisitions, 1u);
+  EXPECT_NEAR(ch.s.h_m, 1000.0, 1.0);  // the vertical velocity the first second built up remains
+  EXPECT_TRUE(loop.active(ch.t_us));
+  fly(ch, loop, 200.0, 1000.0);  // 10 time constants (from ~4 m/s of vertical velocity error)
+  EXPECT_NEAR(ch.s.h_m, 1000.0, 0.5);
+  EXPECT_EQ(loop.counters().reacquisitions, 1u);
+}
+
 TEST(AltitudeAidingLoop, DisabledLoopLeavesTheChannelAlone) {
   AltitudeAidingLoop loop;
   AltitudeAidingConfig cfg;

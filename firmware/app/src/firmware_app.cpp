@@ -241,7 +241,9 @@ void FirmwareApp::publish() {
   // The seed's recommendation: position and velocity from the corrected channel while GNSS is
   // valid, from the autonomous one otherwise; attitude from the autonomous channel always (its
   // roll comes from ABINS and the extremum correction, the corrected channel's from the x-gyro,
-  // whose scale factor the filter only learns slowly).
+  // whose scale factor the filter only learns slowly). Without ABINS and roll correction (the
+  // standard INS) the autonomous roll runs away instead, and the corrected attitude is taken
+  // while GNSS is valid (docs/navigation.md).
   nav::NavState sel = a;
   output_.selected_position = navigating ? PositionSource::autonomous : PositionSource::none;
   if (navigating && output_.gnss_valid) {
@@ -251,6 +253,8 @@ void FirmwareApp::publish() {
     sel.h_m = c.h_m;
     sel.v_ned_mps = c.v_ned_mps;
     output_.selected_position = PositionSource::corrected;
+    const bool hybrid = cfg_.abins.enabled || cfg_.roll.method != roll::RollCorrectionMethod::off;
+    if (!hybrid) sel.q_nb = c.q_nb;
   }
   set_channel(output_.selected, autonomous_mode_, sel);
 }

@@ -9,6 +9,8 @@ AltitudeAidingCheck check_config(const AltitudeAidingConfig& cfg) {
     return {false, "time_constant_s", "[1, 1000] s"};
   if (!(cfg.max_residual_m > 0.0 && cfg.max_residual_m <= 1e5)) return {false, "max_residual_m", "(0, 100000] m"};
   if (!(cfg.stale_after_s > 0.0 && cfg.stale_after_s <= 600.0)) return {false, "stale_after_s", "(0, 600] s"};
+  if (!(cfg.reacquire_after_s > 0.0 && cfg.reacquire_after_s <= 600.0))
+    return {false, "reacquire_after_s", "(0, 600] s"};
   return {};
 }
 
@@ -33,17 +35,27 @@ void AltitudeAidingLoop::reset(const AltitudeAidingConfig& cfg) {
   have_sample_ = false;
   sample_ = {};
   residual_m_ = accel_down_mps2_ = 0;
-  last_used_us_ = -1;
+  last_used_us_ = refused_since_us_ = -1;
   counters_ = {};
 }
 
-bool AltitudeAidingLoop::add_sample(const NavState& s, std::int64_t now_us, const sensing::AltSample& a) {
+bool AltitudeAidingLoop::add_sample(NavState& s, std::int64_t now_us, const sensing::AltSample& a) {
   if (!cfg_.enabled) return false;
   const double e = residual(s, now_us, a);
-  if (!std::isfinite(e) || a.t_us > now_us || std::fabs(e) > cfg_.max_residual_m) {
+  if (!std::isfinite(e) || a.t_us > now_us) {
     ++counters_.rejected;
     return false;
   }
+  if (std::fabs(e) > cfg_.max_residual_m) {
+    ++counters_.rejected;
+    if (refused_since_us_ < 0) refused_since_us_ = now_us;
+    if (static_cast<double>(now_us - refused_since_us_) * 1e-6 < cfg_.reacquire_after_s) return false;
+    // Reacquire: the channel's height jumps to the altimeter's, the loop starts over from it.
+    s.h_m -= e;
+    accel_down_mps2_ = 0;
+    ++counters_.reacquisitions;
+  }
+  refused_since_us_ = -1;
   sample_ = a;
   have_sample_ = true;
   last_used_us_ = now_us;
@@ -53,6 +65,10 @@ bool AltitudeAidingLoop::add_sample(const NavState& s, std::int64_t now_us, cons
 
 void AltitudeAidingLoop::correct(NavState& s, std::int64_t now_us, double dt_s) {
   if (!cfg_.enabled || !have_sample_ || !(dt_s > 0.0)) return;
+  if (!active(now_us)) {  // stale: coast on the learnt vertical acceleration only
+    s.v_ned_mps.z() += accel_down_mps2_ * dt_s;
+    return;
+  }
   // Between samples the residual is re-evaluated against the held sample: the height the loop
   // has just fed back is in it, so nothing is fed back twice.
   const double e = residual(s, now_us, sample_);

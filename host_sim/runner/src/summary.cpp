@@ -103,7 +103,8 @@ nlohmann::ordered_json summary_json(const SummaryContext& ctx, const LockstepRes
                  {"min_correlation_eigenvalue", fc.nees_pos.epochs ? number_or_null(fc.min_eigenvalue) : nlohmann::ordered_json()}};
   j["altitude_aiding"] = {{"enabled", r.altitude_aiding_enabled},
                           {"used", r.altitude_aiding.used},
-                          {"rejected", r.altitude_aiding.rejected}};
+                          {"rejected", r.altitude_aiding.rejected},
+                          {"reacquisitions", r.altitude_aiding.reacquisitions}};
   j["roll"] = {{"method", r.roll_method}, {"corrections", r.roll_corrections}, {"rejected", r.roll_rejected}};
   j["inputs"] = {{"samples", r.inputs.samples},
                  {"missing_samples", r.inputs.missing_samples},

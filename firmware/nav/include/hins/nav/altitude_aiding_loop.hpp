@@ -26,8 +26,13 @@ struct AltitudeAidingConfig {
   // A sample whose residual exceeds this is not used (a radar altimeter over a cliff, a
   // baro spike): the loop coasts on its bias estimate instead of jumping.
   double max_residual_m = 200.0;
-  // No sample for this long: the loop is reported stale (it keeps its accelerometer estimate).
+  // No sample used for this long: the loop is stale and coasts on its accelerometer estimate
+  // (no residual older than this is fed back).
   double stale_after_s = 1.0;
+  // Samples refused this long in a row: the channel, not the altimeter, is wrong (an altimeter
+  // spike is brief; an INS whose roll has run away leaves the loop's reach). The height is then
+  // reset to the altimeter's and the loop starts over from there (counted as a reacquisition).
+  double reacquire_after_s = 2.0;
 };
 
 struct AltitudeAidingCheck {
@@ -40,6 +45,7 @@ AltitudeAidingCheck check_config(const AltitudeAidingConfig& cfg);
 struct AltitudeAidingCounters {
   std::uint32_t used = 0;
   std::uint32_t rejected = 0;  // residual beyond max_residual_m, or a non-finite sample
+  std::uint32_t reacquisitions = 0;  // height reset to the altimeter after reacquire_after_s of refusals
 };
 
 class AltitudeAidingLoop {
@@ -47,8 +53,9 @@ class AltitudeAidingLoop {
   void reset(const AltitudeAidingConfig& cfg);
 
   // A new altimeter sample (time of validity a.t_us), checked against the channel's height at
-  // that time. now_us: the end of the channel's latest interval. Returns whether it is used.
-  bool add_sample(const NavState& s, std::int64_t now_us, const sensing::AltSample& a);
+  // that time. now_us: the end of the channel's latest interval. Returns whether it is used;
+  // after reacquire_after_s of refusals a finite sample resets the channel's height to it.
+  bool add_sample(NavState& s, std::int64_t now_us, const sensing::AltSample& a);
 
   // Once per cycle after the strapdown step (now_us: the end of its interval): feeds the loop
   // back into height and vertical velocity over dt_s, on the residual against the latest used
@@ -68,6 +75,7 @@ class AltitudeAidingLoop {
   double residual_m_ = 0;       // e = h_ins - h_alt at the latest correction
   double accel_down_mps2_ = 0;  // the loop's integral: the vertical acceleration it adds
   std::int64_t last_used_us_ = -1;
+  std::int64_t refused_since_us_ = -1;  // first of the current run of refused samples
   AltitudeAidingCounters counters_;
 };
 

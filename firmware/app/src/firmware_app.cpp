@@ -14,7 +14,7 @@ namespace hins::app {
 //   modes           100     0     100    flight-mode machine (BIT, align, ready, launch, GNSS lost)
 //   nav_autonomous  100     0    2500    autonomous channel: slaved until launch, then inertial + altitude loop
 //   publish         100     0     300    NavOutput for the recorder (the selected solution)
-//   telemetry       100     0     800    the CAN frames due this cycle (docs/telemetry.md)
+//   telemetry       100     0     800    the CAN frames due this cycle, one ground command (docs/telemetry.md)
 std::array<sched::Task, FirmwareApp::kTaskCount> FirmwareApp::task_table() {
   return {{
       {kTaskNames[0], 100, 0, 1500, &FirmwareApp::task_sense, this},

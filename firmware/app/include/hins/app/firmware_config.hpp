@@ -13,7 +13,8 @@
 namespace hins::app {
 
 struct AlignmentConfig {
-  // Static alignment at rest: levelling from the accelerometers until duration_s after power-up,
+  // Static alignment at rest: levelling from the accelerometers until duration_s after power-up
+  // (or after the last start_alignment/reset ground command),
   // heading and position from configuration (no gyrocompassing: a spinning vehicle's gyros are
   // not good enough for it, and launch rails fix the heading anyway).
   double duration_s = 10.0;

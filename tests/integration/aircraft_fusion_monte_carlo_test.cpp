@@ -4,9 +4,9 @@
 // chi^2(3N)/N at >= 95 % of the epochs (Bar-Shalom's test: a consistent filter's average NEES is
 // chi^2(3N)/N-distributed), and the corrected horizontal position RMS must be <= 0.8 x the
 // receiver's horizontal position sigma. Prints the table that docs/fusion.md and the README quote,
-// and every issue target it misses; it asserts what this build meets (the NIS and the mean NEES
-// of position and velocity inside their bands, the position RMS within 0.85 sigma), so that those
-// cannot get worse. Long: 20 x 720 000 cycles, about 15 min on one core (38 min on a loaded one).
+// and every issue target it misses; it asserts what this build meets (the NIS; the velocity and
+// attitude NEES inside their band at >= 95 % of epochs; the position NEES's mean inside the band;
+// the position RMS within 0.85 sigma), so that those cannot get worse. Long: 20 x 720 000 cycles, about 15 min on one core (38 min on a loaded one).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -122,6 +122,8 @@ TEST(AircraftFusionMonteCarlo, NeesInsideItsBandAndPositionBelowTheReceiverSigma
   EXPECT_LT(pos_mean, hi);
   EXPECT_GT(vel_mean, lo);
   EXPECT_LT(vel_mean, hi);
+  EXPECT_GE(vel_in, 0.95);
+  EXPECT_GE(att_in, 0.95);
   EXPECT_LE(horiz_rms, 0.85 * sigma_h);
 }
 

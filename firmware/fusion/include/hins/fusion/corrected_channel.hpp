@@ -22,7 +22,7 @@ class CorrectedChannel {
   void step(const nav::ImuIncrement& raw, std::int64_t t_us);
 
   // One fix: the filter's update, then the closed-loop correction of the state and the
-  // compensation (so the next step integrates with the new estimates).
+  // compensation (so the next step integrates with the updated estimates).
   UpdateResult fuse(const sensing::GnssFix& fix);
 
   const nav::NavState& state() const { return ins_.state(); }

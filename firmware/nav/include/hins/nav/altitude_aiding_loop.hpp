@@ -52,7 +52,7 @@ class AltitudeAidingLoop {
  public:
   void reset(const AltitudeAidingConfig& cfg);
 
-  // A new altimeter sample (time of validity a.t_us), checked against the channel's height at
+  // One more altimeter sample (time of validity a.t_us), checked against the channel's height at
   // that time. now_us: the end of the channel's latest interval. Returns whether it is used;
   // after reacquire_after_s of refusals a finite sample resets the channel's height to it.
   bool add_sample(NavState& s, std::int64_t now_us, const sensing::AltSample& a);

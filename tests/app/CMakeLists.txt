@@ -1,2 +1,2 @@
-hins_add_test(app_firmware_loop_test SOURCES firmware_loop_test.cpp LIBS hins_app hins_sim_runner hins_test_allocation_counter)
-hins_add_test(app_two_channels_test SOURCES two_channels_test.cpp LIBS hins_app hins_sim_runner)
+hins_add_test(app_firmware_loop_test SOURCES firmware_loop_test.cpp LIBS hins_app hins_sim_runner hins_test_allocation_counter hins_test_launcher)
+hins_add_test(app_two_channels_test SOURCES two_channels_test.cpp LIBS hins_app hins_sim_runner hins_test_launcher)

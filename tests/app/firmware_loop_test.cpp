@@ -6,45 +6,30 @@
 
 #include "hins/app/firmware_app.hpp"
 #include "hins/sim/sim_clock.hpp"
+#include "hins/test/launcher_sample_source.hpp"
 #include "hins/test/scoped_no_alloc.hpp"
 
 namespace {
 
 // Rest for the alignment, then a spinning body with lift, and a boost at 15 s: enough motion to
 // exercise every branch of the mechanization and the hand-over to the autonomous channel.
-class SpinningSource final : public hins::sensing::CycleSampleSource {
- public:
-  bool read(std::int64_t t_us, hins::sensing::CycleSample& s) override {
-    s = hins::sensing::CycleSample{};
-    s.t_us = t_us;
-    s.dt_us = 10000;
-    const double t = static_cast<double>(t_us) * 1e-6;
-    s.acc_mps2 = {0.0, 0.0, -9.81};
-    if (t > 10.0) s.gyro_radps = {2 * M_PI, 0.0, 0.0};
-    if (t > 15.0) s.acc_mps2.x() = 20.0;
-    return true;
-  }
-};
+hins::test::LauncherSampleSource spinning_source() {
+  hins::test::LauncherSampleSource s;
+  s.spin_from_s = 10.0;
+  s.boost_from_s = 15.0;
+  return s;
+}
 
 class EmptyGnss final : public hins::sensing::GnssFixSource {
  public:
   bool poll(std::int64_t, hins::sensing::GnssFix&) override { return false; }
 };
 
-hins::app::FirmwareConfig config() {
-  hins::app::FirmwareConfig c;
-  c.alignment.duration_s = 10.0;
-  c.alignment.lat_rad = 50.0 * M_PI / 180.0;
-  c.alignment.lon_rad = 36.2 * M_PI / 180.0;
-  c.alignment.h_m = 1000.0;
-  return c;
-}
-
 TEST(FirmwareLoop, RunsThousandsOfCyclesWithoutHeapAllocation) {
   hins::sim::SimClock clock;
-  SpinningSource source;
+  hins::test::LauncherSampleSource source = spinning_source();
   EmptyGnss gnss;
-  hins::app::FirmwareApp app(config(), {clock, source, &gnss, nullptr, nullptr});
+  hins::app::FirmwareApp app(hins::test::launcher_config(), {clock, source, &gnss, nullptr, nullptr});
   app.report_built_in_test(hins::modes::all_tests_passed());
   ASSERT_TRUE(app.init().ok);
   {
@@ -71,8 +56,8 @@ TEST(FirmwareLoop, CounterSeesAnAllocationInsideTheLoop) {
 
 TEST(FirmwareLoop, RejectsAnInvalidConfiguration) {
   hins::sim::SimClock clock;
-  SpinningSource source;
-  hins::app::FirmwareConfig c = config();
+  hins::test::LauncherSampleSource source = spinning_source();
+  hins::app::FirmwareConfig c = hins::test::launcher_config();
   c.alignment.duration_s = 0.0;
   hins::app::FirmwareApp app(c, {clock, source, nullptr, nullptr, nullptr});
   const hins::app::ConfigCheck check = app.init();

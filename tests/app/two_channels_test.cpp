@@ -7,30 +7,13 @@
 
 #include "hins/app/firmware_app.hpp"
 #include "hins/sim/sim_clock.hpp"
+#include "hins/test/launcher_sample_source.hpp"
 #include "hins/nav/strapdown.hpp"
 
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kLat = 50.0 * kDeg, kLon = 36.2 * kDeg, kH = 1000.0;
-
-// At rest on a level launcher (specific force straight up), with an optional knock and boost
-// along body x.
-class LauncherSource final : public hins::sensing::CycleSampleSource {
- public:
-  double knock_from_s = -1, knock_s = 0.05, knock_mps2 = 100.0;
-  double boost_from_s = -1, boost_mps2 = 20.0;
-  bool read(std::int64_t t_us, hins::sensing::CycleSample& s) override {
-    s = hins::sensing::CycleSample{};
-    s.t_us = t_us;
-    s.dt_us = 10000;
-    const double t_mid = static_cast<double>(t_us) * 1e-6 - 0.005;
-    s.acc_mps2 = {0.0, 0.0, -9.81};
-    if (knock_from_s >= 0 && t_mid > knock_from_s && t_mid < knock_from_s + knock_s) s.acc_mps2.x() = knock_mps2;
-    if (boost_from_s >= 0 && t_mid > boost_from_s) s.acc_mps2.x() = boost_mps2;
-    return true;
-  }
-};
+constexpr double kLat = hins::test::kLauncherLatRad, kLon = hins::test::kLauncherLonRad, kH = hins::test::kLauncherHeightM;
 
 // A receiver on the launcher: one fix a second at the true position, 50 ms late.
 class LauncherGnss final : public hins::sensing::GnssFixSource {
@@ -63,7 +46,7 @@ hins::app::FirmwareConfig config() {
 
 struct Rig {
   hins::sim::SimClock clock;
-  LauncherSource source;
+  hins::test::LauncherSampleSource source;
   LauncherGnss gnss;
   hins::app::FirmwareApp app{config(), {clock, source, &gnss, nullptr, nullptr}};
   Rig() {
@@ -139,7 +122,7 @@ TEST(AppTwoChannels, LaunchHandsOverTheCorrectedStateAtTheFirstBoostSample) {
 
 TEST(AppTwoChannels, SelectedPositionFallsBackToAutonomousWithoutGnss) {
   hins::sim::SimClock clock;
-  LauncherSource source;
+  hins::test::LauncherSampleSource source;
   hins::app::FirmwareApp app(config(), {clock, source, nullptr, nullptr, nullptr});
   app.report_built_in_test(hins::modes::all_tests_passed());
   ASSERT_TRUE(app.init().ok);
@@ -153,7 +136,7 @@ TEST(AppTwoChannels, SelectedPositionFallsBackToAutonomousWithoutGnss) {
 
 TEST(AppTwoChannels, WithoutBuiltInTestTheFirmwareFaultsAndDoesNotNavigate) {
   hins::sim::SimClock clock;
-  LauncherSource source;
+  hins::test::LauncherSampleSource source;
   hins::app::FirmwareApp app(config(), {clock, source, nullptr, nullptr, nullptr});
   ASSERT_TRUE(app.init().ok);
   for (int k = 1; k <= 1500; ++k) {

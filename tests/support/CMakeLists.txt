@@ -6,6 +6,12 @@ add_library(hins_test_allocation_counter INTERFACE)
 target_include_directories(hins_test_allocation_counter INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hins_test_allocation_counter INTERFACE hins_sim_allocation_counter GTest::gtest Eigen3::Eigen)
 
+# hins_test_launcher: LauncherSampleSource and launcher_config (launcher_sample_source.hpp), the
+# firmware app on a level launcher for the app's and the commands' tests.
+add_library(hins_test_launcher INTERFACE)
+target_include_directories(hins_test_launcher INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hins_test_launcher INTERFACE hins_app)
+
 # hins_core_options brings EIGEN_RUNTIME_NO_MALLOC in Debug, so ScopedNoAlloc's Eigen guard is
 # exercised in the sanitizer build.
 hins_add_test(support_allocation_counter_test

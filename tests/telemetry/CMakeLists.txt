@@ -10,7 +10,7 @@ hins_add_test(telemetry_schedule_test
 # hins-tlm's side of them, end to end on the simulated bus.
 hins_add_test(telemetry_app_commands_test
   SOURCES app_commands_test.cpp tlm_commands_test.cpp
-  LIBS hins_app hins_sim_telemetry hins_sim_io hins_test_allocation_counter)
+  LIBS hins_app hins_sim_telemetry hins_sim_io hins_test_allocation_counter hins_test_launcher)
 hins_add_test(tlm_test
   SOURCES candump_test.cpp telemetry_monitor_test.cpp tlm_cli_test.cpp dbc_contract_test.cpp
   LIBS hins_sim_telemetry hins_sim_io)

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "hins/app/firmware_app.hpp"
+#include "hins/test/launcher_sample_source.hpp"
 #include "hins/test/scoped_no_alloc.hpp"
 #include "decoded_ack.hpp"
-#include "resting_firmware.hpp"
 #include "telemetry_stream.hpp"
 #include "test_can_bus.hpp"
 
@@ -21,13 +21,13 @@ constexpr auto kStartAlignment = static_cast<std::uint8_t>(CommandCode::start_al
 // The firmware on a bus; cycle k ends at k * 10 ms.
 struct Bench {
   testing::ManualClock clock;
-  testing::RestSource source;
+  test::LauncherSampleSource source;
   testing::FixedCanBus bus;
   app::FirmwareApp app;
   int cycle = 0;
   std::vector<CommandAck> acks;
 
-  explicit Bench(const app::FirmwareConfig& cfg = testing::resting_config())
+  explicit Bench(const app::FirmwareConfig& cfg = test::launcher_config())
       : app(cfg, {clock, source, nullptr, nullptr, nullptr, &bus}) {
     app.report_built_in_test(modes::all_tests_passed());
     EXPECT_TRUE(app.init().ok);
@@ -83,7 +83,7 @@ TEST(AppCommands, ResetOnTheGroundRestartsTheAlignmentToo) {
 }
 
 TEST(AppCommands, ResetAlsoRestartsTheHybridRateSwitchAndStartAlignmentDoesNot) {
-  app::FirmwareConfig cfg = testing::resting_config();
+  app::FirmwareConfig cfg = test::launcher_config();
   cfg.abins.enabled = true;
   Bench b(cfg);
   b.source.health = sensing::kImuSaturated;  // the x-gyro out of range: the switch takes ABINS
@@ -102,7 +102,7 @@ TEST(AppCommands, ResetAlsoRestartsTheHybridRateSwitchAndStartAlignmentDoesNot) 
 
 TEST(AppCommands, StartAlignmentInFlightIsRefused) {
   Bench b;
-  b.source.launch_at_s = 10.5;  // launch detected at 10.7 s
+  b.source.boost_from_s = 10.5;  // launch detected at 10.7 s
   b.run_to(1100);
   ASSERT_EQ(b.mode(), ChannelMode::gyro);
   testing::expect_ack(b.command(encode_command({CommandCode::start_alignment, 1, 0})),

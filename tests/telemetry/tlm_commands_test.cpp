@@ -9,7 +9,7 @@
 #include "hins/app/firmware_app.hpp"
 #include "hins/sim/candump.hpp"
 #include "hins/sim/telemetry_monitor.hpp"
-#include "resting_firmware.hpp"
+#include "hins/test/launcher_sample_source.hpp"
 #include "telemetry_stream.hpp"
 #include "tlm_run.hpp"
 
@@ -69,10 +69,10 @@ TEST(TlmCommands, AGroundStationsCommandsAreAnsweredOnTheSimulatedBus) {
   // The firmware on the simulated bus; the ground station sends start_alignment at 2 s (on the
   // ground: the alignment restarts and ends at 12 s) and again at 13 s (launched at 12.5 s: refused).
   telemetry::testing::ManualClock clock;
-  telemetry::testing::RestSource source;
+  test::LauncherSampleSource source;
   RecordingCanBus bus(clock);
-  source.launch_at_s = 12.5;
-  app::FirmwareApp app(telemetry::testing::resting_config(), {clock, source, nullptr, nullptr, nullptr, &bus});
+  source.boost_from_s = 12.5;
+  app::FirmwareApp app(test::launcher_config(), {clock, source, nullptr, nullptr, nullptr, &bus});
   app.report_built_in_test(modes::all_tests_passed());
   ASSERT_TRUE(app.init().ok);
   std::string log;

@@ -156,7 +156,7 @@ LockstepResult LockstepRunner::run() {
       if (fr.error == fusion::FixError::not_initialised) continue;
       consistency.add_nis(fr);
       const bool last_used = fr.used() && i + 1 == firmware->fix_count();
-      logs_.fusion_fix(firmware->fix(i), fr, last_used ? nees : NeesEpoch{kNaN, kNaN, kNaN});
+      logs_.fusion_fix(firmware->fix(i), fr, last_used ? nees : NeesEpoch{kNaN, kNaN, kNaN}, firmware->corrected().filter());
     }
     if (truth != nullptr && out.sample_ok) {
       logs_.errors(out, *truth);
@@ -180,6 +180,8 @@ LockstepResult LockstepRunner::run() {
   r.inputs = firmware->inputs();
   r.abins_enabled = fw_.abins.enabled;
   r.abins_switch_count = firmware->rate_switch().switch_count();
+  r.abins_calibration = abins::to_string(firmware->rate_switch().calibration_intake().state);
+  r.abins_calibration_check = calib::to_string(firmware->rate_switch().calibration_intake().check);
   r.abins_time_in_abins_s = firmware->rate_switch().time_in_abins_s();
   r.roll_method = roll::to_string(fw_.roll.method);
   r.roll_corrections = firmware->roll_correction().corrections();

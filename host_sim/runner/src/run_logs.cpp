@@ -52,7 +52,10 @@ const std::vector<std::string>& error_columns() {
 const std::vector<std::string>& fusion_columns() {
   static const std::vector<std::string> c{"t", "t_rx", "nis_pos", "nis_vel", "innov_n_m", "innov_e_m", "innov_d_m",
                                           "innov_vn_mps", "innov_ve_mps", "innov_vd_mps", "nees_pos", "nees_vel",
-                                          "nees_att", "pos_status", "vel_status"};
+                                          "nees_att", "pos_std_n_m", "pos_std_e_m", "pos_std_d_m", "vel_std_n_mps",
+                                          "vel_std_e_mps", "vel_std_d_mps", "att_std_n_deg", "att_std_e_deg",
+                                          "att_std_d_deg", "rx_err_n_m", "rx_err_e_m", "rx_err_d_m", "rx_err_std_n_m",
+                                          "rx_err_std_e_m", "rx_err_std_d_m", "pos_status", "vel_status"};
   return c;
 }
 
@@ -136,11 +139,19 @@ void RunLogs::errors(const app::NavOutput& out, const NavRow& truth) {
   write_error(autonomous_err_, out.autonomous, out.t_us, truth);
 }
 
-void RunLogs::fusion_fix(const sensing::GnssFix& f, const fusion::UpdateResult& r, const NeesEpoch& nees) {
+void RunLogs::fusion_fix(const sensing::GnssFix& f, const fusion::UpdateResult& r, const NeesEpoch& nees,
+                         const fusion::GnssInsFilter& filter) {
   const Eigen::Vector3d& p = r.position.innovation;
   const Eigen::Vector3d& v = r.velocity.innovation;
-  const std::array<double, 13> values{seconds(f.t_us), seconds(f.t_rx_us), r.position.nis, r.velocity.nis, p.x(), p.y(),
-                                      p.z(), v.x(), v.y(), v.z(), nees.position, nees.velocity, nees.attitude};
+  const fusion::StateVector sd = filter.covariance().diagonal().cwiseSqrt();
+  const Eigen::Vector3d eps = filter.error_state().segment<3>(fusion::kGnssPosError);
+  const std::array<double, 28> values{seconds(f.t_us), seconds(f.t_rx_us), r.position.nis, r.velocity.nis, p.x(), p.y(),
+                                      p.z(), v.x(), v.y(), v.z(), nees.position, nees.velocity, nees.attitude,
+                                      sd(fusion::kPos), sd(fusion::kPos + 1), sd(fusion::kPos + 2), sd(fusion::kVel),
+                                      sd(fusion::kVel + 1), sd(fusion::kVel + 2), sd(fusion::kAtt) * kRadToDeg,
+                                      sd(fusion::kAtt + 1) * kRadToDeg, sd(fusion::kAtt + 2) * kRadToDeg, eps.x(), eps.y(),
+                                      eps.z(), sd(fusion::kGnssPosError), sd(fusion::kGnssPosError + 1),
+                                      sd(fusion::kGnssPosError + 2)};
   const std::array<std::string_view, 2> texts{fusion::to_string(r.position.status), fusion::to_string(r.velocity.status)};
   fusion_.row_with_texts(values, texts);
 }

@@ -75,6 +75,8 @@ nlohmann::ordered_json summary_json(const SummaryContext& ctx, const LockstepRes
   j["heap_allocations_in_loop"] = r.heap_allocations_in_loop;
   j["abins"] = {{"enabled", r.abins_enabled},
                 {"switch_count", r.abins_switch_count},
+                {"calibration", r.abins_calibration},
+                {"calibration_check", r.abins_calibration_check},
                 {"time_in_abins_s", number_or_null(r.abins_time_in_abins_s)}};
   nlohmann::ordered_json transitions = nlohmann::ordered_json::array();
   for (const ModeTransitionRecord& m : r.mode_transitions)

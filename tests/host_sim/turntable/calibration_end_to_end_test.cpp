@@ -8,7 +8,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "end_to_end_lab.hpp"
+#include "hins/sim/commands.hpp"
 #include "hins/sim/flight_rate_error.hpp"
 #include "hins/sim/input_error.hpp"
 #include "hins/sim/scenario.hpp"
@@ -51,6 +54,23 @@ TEST(CalibrationEndToEnd, TheCalibratedGeometryCutsTheAbinsRateError) {
   EXPECT_GT(std::abs(before.mean_dps), 0.1);
   EXPECT_GT(std::abs(before.mean_dps), 20 * std::abs(after.mean_dps));
   EXPECT_GT(before.rms_dps, 2 * after.rms_dps);
+}
+
+// summary.json says which geometry flew: the file's, or the nominal one when none is given.
+TEST(CalibrationEndToEnd, TheSummarySaysWhichCalibrationFlew) {
+  const std::string file = test::lab_calibration("summary", {"--duration", "20"}).parent_path() / "calibration.toml";
+  const auto flown = [](std::vector<std::string> sets, const std::string& name) {
+    const fs::path out = fs::path(::testing::TempDir()) / ("hins_calib_e2e_summary_" + name);
+    fs::remove_all(out);
+    sets.push_back("scenario.duration_s=2");
+    EXPECT_EQ(command_run(RunArgs{"seed-uncalibrated", out.string(), sets, std::nullopt, false}), 0);
+    std::ifstream in(out / "summary.json");
+    return nlohmann::json::parse(in)["abins"];
+  };
+  const nlohmann::json with_file = flown({"calibration.file=" + file}, "file");
+  EXPECT_EQ(with_file["calibration"], "calibrated");
+  EXPECT_EQ(with_file["calibration_check"], "ok");
+  EXPECT_EQ(flown({}, "none")["calibration"], "nominal");
 }
 
 TEST(CalibrationEndToEnd, RefusesABadCalibrationFileNamingItAndWhy) {

@@ -61,6 +61,7 @@ struct LockstepResult {
   std::uint32_t abins_switch_count = 0;
   double abins_time_in_abins_s = 0;
   bool abins_enabled = false;
+  std::string abins_calibration, abins_calibration_check;  // the module calibration's intake: state, check
   std::string roll_method;  // roll_correction.method
   std::uint32_t roll_corrections = 0, roll_rejected = 0;
   std::optional<ChannelErrorSummary> corrected, autonomous, selected;

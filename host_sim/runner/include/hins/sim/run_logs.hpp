@@ -40,7 +40,9 @@ class RunLogs {
   void errors(const app::NavOutput& out, const NavRow& truth);
   // fusion.csv: one row per fix the corrected channel's filter processed; nees: the epoch's
   // NEES against the truth after the update (NaN without truth, or for a fix not used).
-  void fusion_fix(const sensing::GnssFix& f, const fusion::UpdateResult& r, const NeesEpoch& nees);
+  // The filter's standard deviations and receiver-error estimate after the cycle's updates.
+  void fusion_fix(const sensing::GnssFix& f, const fusion::UpdateResult& r, const NeesEpoch& nees,
+                  const fusion::GnssInsFilter& filter);
   // telemetry.candump: the CAN frames the firmware sent, for can-utils' canplayer and hins-tlm.
   void can_frame(const hal::CanFrame& f) { candump_.write(f); }
   // roll_corrections.csv: one row per extremum the autonomous channel's roll block judged.

@@ -9,6 +9,8 @@
 #include <cstdio>
 
 #include "../drivers/board_rig.hpp"
+#include "hins/drivers/adxl35x.hpp"
+#include "hins/drivers/icm42688_registers.hpp"
 #include "hins/sim/analytic_motion.hpp"
 #include "hins/sim/exact_cycle_sample.hpp"
 
@@ -18,11 +20,12 @@ namespace rb = hins::drivers::reference_board;
 namespace sim = hins::sim;
 using hins::sensing::CycleSample;
 
+// The chips' resolutions as the drivers scale them (the datasheets' g).
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kG = 9.80665;
-constexpr double kGyroLsb = 1.0 / 131.072 * kPi / 180.0;  // ICM-42688-P 19-bit FIFO gyro, rad/s
-constexpr double kImuAccelLsb = kG / 8192.0;              // ICM-42688-P 18-bit FIFO accel, m/s²
-constexpr double kArmAccelLsb = kG / 64000.0;             // ADXL355 at ±8 g, m/s²
+constexpr double kGyroLsb = 1.0 / hins::drivers::icm42688::kGyroLsbPerDps19 * kPi / 180.0;  // 19-bit FIFO gyro, rad/s
+constexpr double kImuAccelLsb = kG / hins::drivers::icm42688::kAccelLsbPerG18;             // 18-bit FIFO accel, m/s²
+const double kArmAccelLsb = kG / hins::drivers::scale_of(hins::drivers::Adxl35xVariant::adxl355, 3).lsb_per_g;  // ±8 g
 
 struct Errors {
   double max = 0, sum2 = 0;

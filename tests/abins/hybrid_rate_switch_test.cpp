@@ -138,6 +138,30 @@ TEST(AbinsHybrid, SaturationFlagForcesAbinsEvenBelowTheThreshold) {
   EXPECT_EQ(h.switch_count(), 3u);
 }
 
+TEST(AbinsHybrid, AClippedYPairChannelLeavesTheZPairsRateAndAClippedZPairChannelTheGyro) {
+  HybridRateSwitch h = started();
+  const sim::MotionLaw m = test::spin(360 * kRadPerDeg);
+  h.update(test::exact_sample(m, 0));  // -> abins
+  sensing::CycleSample s = test::exact_sample(m, 1);
+  const double both_pairs = HybridRateSwitch(h).update(s).omega_b_radps.x();
+  s.health = sensing::kRedundantSaturated;
+  s.saturated = sensing::saturated_channel(1);  // a2
+  RateSourceResult r = h.update(s);
+  EXPECT_TRUE(r.abins_valid);
+  EXPECT_EQ(r.source, RateSource::abins);
+  EXPECT_NEAR(r.omega_b_radps.x(), both_pairs, 1e-9);  // exact samples: the z pair alone is as right
+  s = test::exact_sample(m, 2);
+  s.health = sensing::kRedundantSaturated;
+  s.saturated = sensing::saturated_channel(5);  // a6
+  r = h.update(s);
+  EXPECT_FALSE(r.abins_valid);
+  EXPECT_EQ(r.source, RateSource::gyro);
+  s = test::exact_sample(m, 3);
+  s.health = sensing::kImuSaturated;
+  s.saturated = sensing::saturated_acc(1);  // an IMU accelerometer axis: the x-gyro is fine
+  EXPECT_EQ(h.update(s).source, RateSource::gyro);
+}
+
 TEST(AbinsHybrid, BothSourcesOutIsReportedAsDegraded) {
   HybridRateSwitch h = started();
   sensing::CycleSample s = test::exact_sample(test::spin(2100 * kRadPerDeg, 0), 0, 0.4);

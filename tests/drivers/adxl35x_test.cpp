@@ -214,7 +214,7 @@ TEST(Adxl35xDriver, RangeIsFlaggedSaturated) {
   Collect out;
   r.accel.drain_fifo(out);
   ASSERT_FALSE(out.s.empty());
-  EXPECT_TRUE(out.s.back().saturated);
+  EXPECT_EQ(out.s.back().saturated_axes, 1u << 0);  // x only
   EXPECT_NEAR(out.s.back().mps2[0], 8.0 * kG, 1e-3);
   EXPECT_NEAR(out.s.back().mps2[2], -kG, 1e-3);
 }

@@ -113,7 +113,7 @@ TEST(Icm42688Driver, HighResolutionFifoScalesToHalfAnLsb) {
       EXPECT_NEAR(s.accel_mps2[k], r.f_chip[k], 0.5 / 8192.0 * kG);
     }
     EXPECT_NEAR(s.temperature_c, 41.3, 0.5 / 132.48);
-    EXPECT_FALSE(s.saturated);
+    EXPECT_EQ(s.saturated_axes, 0u);
   }
 }
 
@@ -202,7 +202,7 @@ TEST(Icm42688Driver, FullScaleIsFlaggedSaturated) {
   Collect out;
   r.imu.drain_fifo(out);
   ASSERT_FALSE(out.s.empty());
-  EXPECT_TRUE(out.s.back().saturated);
+  EXPECT_EQ(out.s.back().saturated_axes, 1u << 0);  // the x gyro only
   EXPECT_NEAR(out.s.back().gyro_radps[0], 2000.0 * kRadPerDeg, 0.01 * kRadPerDeg);
 }
 

@@ -197,6 +197,9 @@ TEST(ReferenceBoard, SaturationReachesTheSampleHealth) {
   ASSERT_TRUE(rig.cycle(s));
   EXPECT_TRUE(s.health & hins::sensing::kRedundantSaturated);
   EXPECT_FALSE(s.health & hins::sensing::kImuSaturated);  // ±16 g
+  // The channels along body z only: a3, a6 (x of accel±z) and a8 (z of accel+y).
+  using hins::sensing::saturated_channel;
+  EXPECT_EQ(s.saturated, saturated_channel(2) | saturated_channel(5) | saturated_channel(7));
   EXPECT_GT(rig.source.status(rb::kFirstAccelSlot).saturated_samples, 0u);
 }
 

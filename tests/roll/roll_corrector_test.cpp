@@ -91,10 +91,23 @@ TEST(RollCorrector, LateralInputsFromTheCycleSample) {
   EXPECT_EQ(in.f_y.f_mps2, 0.2);
   EXPECT_EQ(in.f_z.f_mps2, 0.3);
   s.health = sensing::kRedundantSaturated;
+  s.saturated = sensing::saturated_channel(1);  // a2 clipped
   set_lateral_from_sample(s, LateralSource::imu, in);
-  EXPECT_FALSE(in.f_z.saturated);
+  EXPECT_FALSE(in.f_y.saturated || in.f_z.saturated);
   set_lateral_from_sample(s, LateralSource::redundant_radial, in);
-  EXPECT_TRUE(in.f_y.saturated && in.f_z.saturated);
+  EXPECT_TRUE(in.f_y.saturated && !in.f_z.saturated);
+  set_lateral_from_sample(s, LateralSource::redundant_opposite, in);
+  EXPECT_FALSE(in.f_y.saturated || in.f_z.saturated);
+  set_lateral_from_sample(s, LateralSource::redundant_pairs, in);
+  EXPECT_TRUE(in.f_y.saturated && !in.f_z.saturated);
+  s.saturated = sensing::saturated_channel(5);  // a6
+  set_lateral_from_sample(s, LateralSource::redundant_opposite, in);
+  EXPECT_TRUE(!in.f_y.saturated && in.f_z.saturated);
+  s.health = sensing::kImuSaturated;
+  s.saturated = sensing::saturated_acc(1);
+  set_lateral_from_sample(s, LateralSource::imu, in);
+  EXPECT_TRUE(in.f_y.saturated && !in.f_z.saturated);
+  s.saturated = 0;
   s.health = sensing::kRedundantMissing;
   set_lateral_from_sample(s, LateralSource::redundant_pairs, in);
   EXPECT_FALSE(in.f_y.valid || in.f_z.valid);

@@ -32,7 +32,7 @@ struct EmulatedChip {
     fe.begin_read(now_us);
     while (t_of(next) <= static_cast<double>(now_us)) {
       const double v = value(next++);
-      fe.push(&v, false);
+      fe.push(&v, 0);
     }
     fe.end_read();
     // The edge of this cycle's FIFO fill: the watermark-th sample after the previous drain.

@@ -189,7 +189,7 @@ AccelDrain Adxl35x::drain_fifo(AccelSampleSink& sink) {
         }
         const std::int32_t raw = word20(p);
         s.mps2[i] = raw / sc.lsb_per_g * kG;
-        s.saturated = s.saturated || raw >= full_scale || raw <= -full_scale;
+        if (raw >= full_scale || raw <= -full_scale) s.saturated_axes = static_cast<std::uint8_t>(s.saturated_axes | (1u << i));
       }
       sink.take(s);
       ++d.samples;

@@ -35,21 +35,32 @@ void to_body(int slot, const double* chip, Eigen::Vector3d& body) {
     body[a.axis] = a.sign * chip[k];
   }
 }
+
+// The IMU's clipped chip axes (gyro 0..2, accel 3..5) as CycleSample::saturated body-axis bits.
+std::uint32_t imu_saturated_in_body(std::uint8_t chip_axes) {
+  std::uint32_t bits = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int body = rb::kChips[rb::kImuSlot].chip_axis_in_body[k].axis;
+    if (chip_axes & (1u << k)) bits |= sensing::saturated_gyro(body);
+    if (chip_axes & (1u << (3 + k))) bits |= sensing::saturated_acc(body);
+  }
+  return bits;
+}
 }  // namespace
 
 void ReferenceBoardSampleSource::FrontEndSink::take(const ImuSample& s) {
   const double v[6] = {s.gyro_radps[0], s.gyro_radps[1], s.gyro_radps[2],
                        s.accel_mps2[0], s.accel_mps2[1], s.accel_mps2[2]};
-  slot_.front.push(v, s.saturated);
+  slot_.front.push(v, s.saturated_axes);
   ++slot_.status.samples;
-  if (s.saturated) ++slot_.status.saturated_samples;
+  if (s.saturated_axes) ++slot_.status.saturated_samples;
   slot_.status.temperature_c = s.temperature_c;
 }
 
 void ReferenceBoardSampleSource::FrontEndSink::take(const AccelSample& s) {
-  slot_.front.push(s.mps2.data(), s.saturated);
+  slot_.front.push(s.mps2.data(), s.saturated_axes);
   ++slot_.status.samples;
-  if (s.saturated) ++slot_.status.saturated_samples;
+  if (s.saturated_axes) ++slot_.status.saturated_samples;
 }
 
 ReferenceBoardSampleSource::ReferenceBoardSampleSource(const Bus& bus, const rb::Config& cfg)
@@ -235,7 +246,7 @@ void ReferenceBoardSampleSource::service(int slot, std::int64_t now_us) {
 }
 
 bool ReferenceBoardSampleSource::window(int slot, std::int64_t from_us, std::int64_t to_us, double* out,
-                                        bool& saturated) {
+                                        std::uint8_t& saturated_axes) {
   Slot& s = slots_[slot];
   if (s.state != State::running || (s.status.faults & (kChipStuck | kChipNotStarted))) {
     s.status.faults |= kChipNoData;
@@ -248,8 +259,8 @@ bool ReferenceBoardSampleSource::window(int slot, std::int64_t from_us, std::int
     ++s.status.no_data_cycles;
     return false;
   }
-  if (q.saturated) s.status.faults |= kChipSaturated;
-  saturated = q.saturated;
+  if (q.saturated_axes) s.status.faults |= kChipSaturated;
+  saturated_axes = q.saturated_axes;
   if (q.extrapolated_us > cfg_.max_extrapolation_us) {
     s.status.faults |= kChipNoData;
     ++s.status.no_data_cycles;
@@ -268,22 +279,22 @@ bool ReferenceBoardSampleSource::read(std::int64_t cycle_end_us, sensing::CycleS
   const std::int64_t from = out.t_us - out.dt_us;
 
   double imu[6] = {};
-  bool saturated = false;
-  const bool imu_ok = window(rb::kImuSlot, from, out.t_us, imu, saturated);
+  std::uint8_t clipped = 0;
+  const bool imu_ok = window(rb::kImuSlot, from, out.t_us, imu, clipped);
   if (imu_ok) {
     to_body(rb::kImuSlot, imu, out.gyro_radps);
     to_body(rb::kImuSlot, imu + 3, out.acc_mps2);
-    if (saturated) out.health |= sensing::kImuSaturated;
+    out.saturated |= imu_saturated_in_body(clipped);
+    if (clipped) out.health |= sensing::kImuSaturated;
   } else {
     out.health |= sensing::kImuMissing;
   }
 
   std::array<std::array<double, 3>, 6> chip{};
   std::array<bool, 6> chip_ok{};
+  std::array<std::uint8_t, 6> chip_clipped{};
   for (int c = 0; c < 6; ++c) {
-    saturated = false;
-    chip_ok[c] = window(rb::kFirstAccelSlot + c, from, out.t_us, chip[c].data(), saturated);
-    if (saturated) out.health |= sensing::kRedundantSaturated;
+    chip_ok[c] = window(rb::kFirstAccelSlot + c, from, out.t_us, chip[c].data(), chip_clipped[c]);
     for (int k = 0; k < 3; ++k) out.b_mps2[3 * c + k] = chip[c][k];
   }
   out.has_chip_axes = true;
@@ -292,7 +303,10 @@ bool ReferenceBoardSampleSource::read(std::int64_t cycle_end_us, sensing::CycleS
     const int c = ch.slot - rb::kFirstAccelSlot;
     if (!chip_ok[c]) out.health |= sensing::kRedundantMissing;
     out.a_mps2[i] = rb::channel_sign(ch) * chip[c][ch.chip_axis];
+    if (chip_ok[c] && (chip_clipped[c] & (1u << ch.chip_axis))) out.saturated |= sensing::saturated_channel(i);
   }
+  // A clipped chip axis that is no channel shows in that chip's status (kChipSaturated) only.
+  if (out.saturated & sensing::kSaturatedRedundantMask) out.health |= sensing::kRedundantSaturated;
   // Without the IMU there is nothing the strapdown may integrate: the cycle has no sample.
   return imu_ok;
 }

@@ -19,6 +19,11 @@ std::int32_t be20(const std::uint8_t* p, std::uint8_t low4) {
   return (u & 0x80000) ? u - 0x100000 : u;
 }
 bool at_limit(std::int32_t v, std::int32_t max) { return v >= max || v <= -max; }
+
+void flag_saturated(ImuSample& s, int axis, bool gyro, bool accel) {
+  const unsigned bits = (gyro ? 1u << axis : 0u) | (accel ? 1u << (3 + axis) : 0u);
+  s.saturated_axes = static_cast<std::uint8_t>(s.saturated_axes | bits);
+}
 }  // namespace
 
 const char* to_string(Icm42688Error e) {
@@ -207,7 +212,7 @@ FifoDrain Icm42688::drain_fifo(ImuSampleSink& sink) {
           if (a[i] == reg::kInvalid20 || g[i] == reg::kInvalid20) d.invalid = true;
           s.accel_mps2[i] = (a[i] >> 2) / reg::kAccelLsbPerG18 * kG;
           s.gyro_radps[i] = (g[i] >> 1) / reg::kGyroLsbPerDps19 * kRadPerDeg;
-          s.saturated = s.saturated || at_limit(a[i] >> 2, (1 << 17) - 1) || at_limit(g[i] >> 1, (1 << 18) - 1);
+          flag_saturated(s, i, at_limit(g[i] >> 1, (1 << 18) - 1), at_limit(a[i] >> 2, (1 << 17) - 1));
         }
         s.temperature_c = be16(p + 13) / reg::kTempLsbPerC + reg::kTempOffsetC;
       } else {
@@ -217,7 +222,7 @@ FifoDrain Icm42688::drain_fifo(ImuSampleSink& sink) {
           if (a[i] == -32768 || g[i] == -32768) d.invalid = true;
           s.accel_mps2[i] = a[i] / reg::kAccelLsbPerG16 * kG;
           s.gyro_radps[i] = g[i] / reg::kGyroLsbPerDps16 * kRadPerDeg;
-          s.saturated = s.saturated || at_limit(a[i], 32767) || at_limit(g[i], 32767);
+          flag_saturated(s, i, at_limit(g[i], 32767), at_limit(a[i], 32767));
         }
         s.temperature_c = static_cast<std::int8_t>(p[13]) / reg::kFifoTemp8LsbPerC + reg::kTempOffsetC;
       }

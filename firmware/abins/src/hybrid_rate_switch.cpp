@@ -50,7 +50,7 @@ AbinsCheck HybridRateSwitch::init(const AbinsConfig& config) {
 }
 
 HybridRateSwitch::XRate HybridRateSwitch::abins_x_rate(const sensing::CycleSample& s, Eigen::Vector3d& f_O,
-                                                       double dt_s) const {
+                                                       double dt_s, double weight_y) const {
   const ChannelArray a = calibrated(config_.calibration, s.a_mps2);
   const SquaredRates q = squared_rates(a, arms_);
   f_O = q.f_O_b_mps2;
@@ -59,7 +59,7 @@ HybridRateSwitch::XRate HybridRateSwitch::abins_x_rate(const sensing::CycleSampl
   const Eigen::Vector3d alpha_g = has_previous_ ? Eigen::Vector3d((g - previous_gyro_) / dt_s) : Eigen::Vector3d::Zero();
   const double wy2 = g.y() * g.y() + interval_variance(alpha_g.y(), dt_s);
   const double wz2 = g.z() * g.z() + interval_variance(alpha_g.z(), dt_s);
-  const double wx2 = weight_y_ * (q.pair_sum_radps2.y() - wz2) + (1.0 - weight_y_) * (q.pair_sum_radps2.z() - wy2);
+  const double wx2 = weight_y * (q.pair_sum_radps2.y() - wz2) + (1.0 - weight_y) * (q.pair_sum_radps2.z() - wy2);
   // Eq. (4), channel 8, with the lateral product from the gyros.
   const double yz = g.y() * g.z() + dt_s * dt_s / 12.0 * alpha_g.y() * alpha_g.z();
   const double domega_x = (a[7] - f_O.z()) / arms_.r_m[7] - yz;
@@ -75,11 +75,17 @@ RateSourceResult HybridRateSwitch::update(const sensing::CycleSample& s) {
 
   const double dt_s = static_cast<double>(s.dt_us) * 1e-6;
   const Eigen::Vector3d& g = s.gyro_radps;
-  const bool gyro_out = (s.health & (sensing::kImuMissing | sensing::kImuSaturated)) != 0 ||
+  using sensing::saturated_channel;
+  const std::uint32_t clipped = sensing::saturated_channels(s);
+  const bool gyro_out = (s.health & sensing::kImuMissing) != 0 || (clipped & sensing::saturated_gyro(0)) != 0 ||
                         std::abs(g.x()) >= range_radps_;
-  r.abins_valid = (s.health & (sensing::kRedundantMissing | sensing::kRedundantSaturated)) == 0;
+  // ω_x needs the z pair (a3, a6, also f_O,z of eq. 4) and a8; the y pair (a2, a5) only halves
+  // the variance: a clipped y pair leaves the z pair's estimate alone, at weight 1.
+  const bool y_pair_clipped = (clipped & (saturated_channel(1) | saturated_channel(4))) != 0;
+  r.abins_valid = (s.health & sensing::kRedundantMissing) == 0 &&
+                  (clipped & (saturated_channel(2) | saturated_channel(5) | saturated_channel(7))) == 0;
   XRate x;
-  if (r.abins_valid) x = abins_x_rate(s, r.f_O_b_mps2, dt_s);
+  if (r.abins_valid) x = abins_x_rate(s, r.f_O_b_mps2, dt_s, y_pair_clipped ? 0.0 : weight_y_);
   r.abins_omega_x_radps = x.omega;
   r.degraded = gyro_out && !r.abins_valid;
 

@@ -27,16 +27,30 @@ void set_lateral_from_sample(const sensing::CycleSample& s, LateralSource source
   const auto& a = s.a_mps2;  // a1..a9 = a[0..8]
   const bool imu = source == LateralSource::imu;
   const bool missing = (s.health & (imu ? sensing::kImuMissing : sensing::kRedundantMissing)) != 0;
-  const bool saturated = (s.health & (imu ? sensing::kImuSaturated : sensing::kRedundantSaturated)) != 0;
+  using sensing::saturated_channel;
   Eigen::Vector2d f = Eigen::Vector2d::Zero();  // along +y, +z
+  std::uint32_t bits_y = 0, bits_z = 0;         // the saturation bits of the channels each uses
   switch (source) {
-    case LateralSource::redundant_radial: f = {a[1], a[2]}; break;
-    case LateralSource::redundant_opposite: f = {-a[4], -a[5]}; break;
-    case LateralSource::redundant_pairs: f = {0.5 * (a[1] - a[4]), 0.5 * (a[2] - a[5])}; break;
-    case LateralSource::imu: f = {s.acc_mps2.y(), s.acc_mps2.z()}; break;
+    case LateralSource::redundant_radial:
+      f = {a[1], a[2]};
+      bits_y = saturated_channel(1), bits_z = saturated_channel(2);
+      break;
+    case LateralSource::redundant_opposite:
+      f = {-a[4], -a[5]};
+      bits_y = saturated_channel(4), bits_z = saturated_channel(5);
+      break;
+    case LateralSource::redundant_pairs:
+      f = {0.5 * (a[1] - a[4]), 0.5 * (a[2] - a[5])};
+      bits_y = saturated_channel(1) | saturated_channel(4), bits_z = saturated_channel(2) | saturated_channel(5);
+      break;
+    case LateralSource::imu:
+      f = {s.acc_mps2.y(), s.acc_mps2.z()};
+      bits_y = sensing::saturated_acc(1), bits_z = sensing::saturated_acc(2);
+      break;
   }
-  in.f_y = lateral(f.x(), missing, saturated);
-  in.f_z = lateral(f.y(), missing, saturated);
+  const std::uint32_t clipped = sensing::saturated_channels(s);
+  in.f_y = lateral(f.x(), missing, (clipped & bits_y) != 0);
+  in.f_z = lateral(f.y(), missing, (clipped & bits_z) != 0);
 }
 
 const char* to_string(RollRejectReason r) {

@@ -27,8 +27,8 @@ void ChipFrontEnd::restart(std::int64_t t_us) {
 
 void ChipFrontEnd::begin_read(std::int64_t t_us) { read_started_us_ = t_us; }
 
-void ChipFrontEnd::push(const double* values, bool saturated) {
-  Sample s{total_read_, {}, saturated};
+void ChipFrontEnd::push(const double* values, std::uint8_t saturated_axes) {
+  Sample s{total_read_, {}, saturated_axes};
   for (int k = 0; k < axes_; ++k) s.value[k] = values[k];
   if (size_ > 0) {
     const Sample& newest = at(size_ - 1);
@@ -87,7 +87,7 @@ bool ChipFrontEnd::average(std::int64_t from_us, std::int64_t to_us, double* out
     if (h <= l) return 0.0;
     const double offset = 0.5 * (l + h) - centre;
     for (int k = 0; k < axes_; ++k) integral[k] += (h - l) * (at(i).value[k] + slope(i, k, period) * offset);
-    q.saturated = q.saturated || at(i).saturated;
+    q.saturated_axes = static_cast<std::uint8_t>(q.saturated_axes | at(i).saturated_axes);
     return h - l;
   };
   const double first_centre = timeline_.time_us(at(0).index) - delay;

@@ -23,8 +23,18 @@ const std::vector<std::string>& sensors() {
   return c;
 }
 
-const std::vector<std::string>& sensors_optional() {
+const std::vector<std::string>& sensors_chip_axes() {
   static const auto c = numbered("b", 18);
+  return c;
+}
+
+const std::vector<std::string>& sensors_health() {
+  static const std::vector<std::string> c{"health", "saturated"};
+  return c;
+}
+
+const std::vector<std::string>& sensors_optional() {
+  static const auto c = concat(sensors_chip_axes(), sensors_health());
   return c;
 }
 

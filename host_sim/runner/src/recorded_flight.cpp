@@ -38,12 +38,24 @@ std::int64_t cycle_at_or_after(std::int64_t t_us, std::int64_t cycle_us) {
 
 RecordedFlight::RecordedFlight(const RecordingFiles& f, std::int64_t cycle_us) : cycle_us_(cycle_us) {
   sensors_.table = read_csv(f.sensors, columns::sensors(), columns::sensors_optional());
-  const std::size_t ncols = sensors_.table.columns.size();
-  if (ncols != columns::sensors().size() && ncols != columns::sensors().size() + columns::sensors_optional().size())
+  std::size_t chip_cols = 0;
+  for (const std::string& b : columns::sensors_chip_axes()) {
+    const std::optional<std::size_t> col = sensors_.table.find(b);
+    if (col) b_cols_[chip_cols++] = *col;
+  }
+  if (chip_cols != 0 && chip_cols != columns::sensors_chip_axes().size())
     throw InputError(f.sensors.string() + ": columns b1..b18 must be given all or not at all");
-  chip_axes_ = ncols > columns::sensors().size();
-  for (std::size_t i = 0; i < sensors_.table.rows.size(); ++i)
+  chip_axes_ = chip_cols != 0;
+  health_col_ = sensors_.table.find("health");
+  saturated_col_ = sensors_.table.find("saturated");
+  for (std::size_t i = 0; i < sensors_.table.rows.size(); ++i) {
     sensors_.t_us.push_back(on_grid(f.sensors, sensors_.table, i, cycle_us));
+    for (const auto& col : {health_col_, saturated_col_}) {
+      const double w = col ? sensors_.table.rows[i][*col] : 0.0;
+      if (!(w >= 0 && w <= 4294967295.0 && w == std::floor(w)))
+        throw sensors_.table.error(i, sensors_.table.columns[*col], "must be an integer 0..4294967295 (a bit word)");
+    }
+  }
 
   if (f.gnss) {
     Timed g;
@@ -95,7 +107,10 @@ bool RecordedFlight::next(std::int64_t t_us, CycleInputs& in) {
     for (int i = 0; i < sensing::kRedundantChannels; ++i) s.a_mps2[static_cast<std::size_t>(i)] = r[7 + static_cast<std::size_t>(i)];
     s.has_chip_axes = chip_axes_;
     if (chip_axes_)
-      for (int i = 0; i < sensing::kChipAxes; ++i) s.b_mps2[static_cast<std::size_t>(i)] = r[16 + static_cast<std::size_t>(i)];
+      for (std::size_t i = 0; i < b_cols_.size(); ++i) s.b_mps2[i] = r[b_cols_[i]];
+    // Files without the words (older recordings) replay as healthy, unsaturated samples.
+    if (health_col_) s.health = static_cast<std::uint32_t>(r[*health_col_]);
+    if (saturated_col_) s.saturated = static_cast<std::uint32_t>(r[*saturated_col_]);
     in.has_sample = true;
   }
   if (gnss_) {

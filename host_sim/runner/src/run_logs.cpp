@@ -85,7 +85,8 @@ RunLogs::RunLogs(const std::filesystem::path& dir, bool record_inputs, bool chip
            "amplitude_mps2\n";
   if (!record_inputs) return;
   sensors_.emplace(dir / "sensors.csv",
-                   chip_axes ? with(columns::sensors(), columns::sensors_optional()) : columns::sensors());
+                   with(chip_axes ? with(columns::sensors(), columns::sensors_chip_axes()) : columns::sensors(),
+                        columns::sensors_health()));
   gnss_.emplace(dir / "gnss.csv", with(columns::gnss(), columns::gnss_optional()));
   alt_.emplace(dir / "alt.csv", columns::alt());
   truth_.emplace(dir / "truth.csv", columns::truth());
@@ -93,7 +94,7 @@ RunLogs::RunLogs(const std::filesystem::path& dir, bool record_inputs, bool chip
 
 void RunLogs::sample(const sensing::CycleSample& s) {
   if (!sensors_) return;
-  std::array<double, 7 + sensing::kRedundantChannels + sensing::kChipAxes> v{};
+  std::array<double, 9 + sensing::kRedundantChannels + sensing::kChipAxes> v{};
   std::size_t n = 0;
   v[n++] = seconds(s.t_us);
   for (int i = 0; i < 3; ++i) v[n++] = s.gyro_radps[i];
@@ -101,6 +102,8 @@ void RunLogs::sample(const sensing::CycleSample& s) {
   for (double a : s.a_mps2) v[n++] = a;
   if (chip_axes_)
     for (double b : s.b_mps2) v[n++] = b;
+  v[n++] = s.health;  // a uint32 is exact in a double, and so is its text
+  v[n++] = s.saturated;
   sensors_->row(std::span<const double>(v.data(), n));
 }
 

@@ -110,6 +110,10 @@ SensorSuiteConfig parse_sensors(ConfigTable c, SensorSource& source) {
   ch.scale_factor = r.number("scale_factor_ppm", ch.scale_factor * 1e6, {-1e5, 1e5}) * 1e-6;
   ch.noise_density = r.number("noise_ug_rthz", ch.noise_density / kMicroG, {0, 1e6}) * kMicroG;
   ch.range = r.number("range_g", ch.range / kG0, {0.1, 1000}) * kG0;
+  // One full scale per channel a1..a9, 0 = range_g: a smaller-range part fitted in one place.
+  const std::vector<double> per_channel = r.numbers("channel_range_g", std::vector<double>(sensing::kRedundantChannels, 0.0),
+                                                    {0, 1000}, sensing::kRedundantChannels, sensing::kRedundantChannels);
+  for (int i = 0; i < sensing::kRedundantChannels; ++i) rb.range_override_mps2[i] = per_channel[i] * kG0;
   ch.bits = static_cast<int>(r.integer("bits", ch.bits, 0, 32));
   ch.odr_hz = r.number("odr_hz", ch.odr_hz, {1, 100000});
 

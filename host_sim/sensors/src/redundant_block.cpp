@@ -31,12 +31,18 @@ RedundantGeometry draw_true_geometry(const RedundantBlockConfig& c, Rng& rng) {
   return g;
 }
 
+ChannelErrors channel_errors(const RedundantBlockConfig& c, std::size_t i) {
+  ChannelErrors e = c.channel;
+  if (c.range_override_mps2[i] > 0) e.range = c.range_override_mps2[i];
+  return e;
+}
+
 template <std::size_t... I>
-std::array<ChannelErrorModel, sizeof...(I)> make_channels(const ChannelErrors& e, Rng& init,
+std::array<ChannelErrorModel, sizeof...(I)> make_channels(const RedundantBlockConfig& c, Rng& init,
                                                           std::string_view name,
                                                           std::index_sequence<I...>) {
   // Braced init evaluates in order: channel 1 draws first.
-  return {((void)I, ChannelErrorModel(e, init, name))...};
+  return {ChannelErrorModel(channel_errors(c, I), init, name)...};
 }
 
 }  // namespace
@@ -65,13 +71,18 @@ void validate(const RedundantBlockConfig& c, std::string_view name) {
     check::finite(c.fixed_errors[i].dmu_rad, name, field + ".dmu_rad");
   }
   validate(c.channel, std::string(name) + ".channel");
+  for (std::size_t i = 0; i < c.range_override_mps2.size(); ++i) {
+    const std::string field = "range_override_mps2[" + std::to_string(i) + "]";
+    check::non_negative(c.range_override_mps2[i], name, field);
+    validate(channel_errors(c, i), std::string(name) + "." + field);
+  }
 }
 
 RedundantBlockModel::RedundantBlockModel(const RedundantBlockConfig& config, Rng& geometry_rng,
                                          Rng& channel_init, std::string_view name)
     : nominal_(validated(config, name).nominal),
       true_(draw_true_geometry(config, geometry_rng)),
-      channels_(make_channels(config.channel, channel_init, std::string(name) + ".channel",
+      channels_(make_channels(config, channel_init, std::string(name) + ".channel",
                               std::make_index_sequence<sensing::kRedundantChannels>{})) {}
 
 }  // namespace hins::sim

@@ -103,12 +103,17 @@ sensing::CycleSample SensorSuite::measure(const TruthInterval& iv, std::int64_t 
   const TriadSample acc = accel_.apply(force, dt_s, accel_rng_);
   s.gyro_radps = gyro.value;
   s.acc_mps2 = acc.value;
-  if (gyro.saturated || acc.saturated) s.health |= sensing::kImuSaturated;
+  for (int k = 0; k < 3; ++k) {
+    if (gyro.saturated_axes & (1u << k)) s.saturated |= sensing::saturated_gyro(k);
+    if (acc.saturated_axes & (1u << k)) s.saturated |= sensing::saturated_acc(k);
+  }
   for (int i = 0; i < sensing::kRedundantChannels; ++i) {
     const ChannelSample a = redundant_.apply(i, average_along(iv, geometry.channels[i]), dt_s, redundant_rng_);
     s.a_mps2[i] = a.value;
-    if (a.saturated) s.health |= sensing::kRedundantSaturated;
+    if (a.saturated) s.saturated |= sensing::saturated_channel(i);
   }
+  if (s.saturated & sensing::kSaturatedImuMask) s.health |= sensing::kImuSaturated;
+  if (s.saturated & sensing::kSaturatedRedundantMask) s.health |= sensing::kRedundantSaturated;
   return s;
 }
 

@@ -72,7 +72,7 @@ TriadSample TriadErrorModel::apply(const Eigen::Vector3d& true_value, double dt_
   for (int i = 0; i < 3; ++i) {
     const ChannelSample s = axes_[i].apply(aligned[i], dt_s, rng);
     out.value[i] = s.value;
-    out.saturated = out.saturated || s.saturated;
+    if (s.saturated) out.saturated_axes = static_cast<std::uint8_t>(out.saturated_axes | (1u << i));
   }
   return out;
 }

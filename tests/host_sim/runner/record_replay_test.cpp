@@ -28,14 +28,16 @@ fs::path scratch(const std::string& name) {
   return d;
 }
 
-void expect_replay_identical(const std::string& scenario, const std::vector<std::string>& sets) {
-  const fs::path dir = scratch(scenario);
+// Returns the run's directory; name: its scratch directory, unique per test.
+fs::path expect_replay_identical(const std::string& scenario, const std::vector<std::string>& sets,
+                                 const std::string& name) {
+  const fs::path dir = scratch(name);
   hins::sim::RunArgs run;
   run.scenario = scenario;
   run.out = (dir / "run").string();
   run.sets = sets;
   run.plots = false;
-  ASSERT_EQ(hins::sim::command_run(run), 0);
+  EXPECT_EQ(hins::sim::command_run(run), 0);
 
   hins::sim::ReplayArgs rep;
   rep.sensors = (dir / "run" / "sensors.csv").string();
@@ -45,7 +47,7 @@ void expect_replay_identical(const std::string& scenario, const std::vector<std:
   rep.config = scenario;
   rep.sets = sets;
   rep.out = (dir / "replay").string();
-  ASSERT_EQ(hins::sim::command_replay(rep), 0);
+  EXPECT_EQ(hins::sim::command_replay(rep), 0);
 
   for (const char* f : {"nav_corrected.csv", "nav_autonomous.csv", "nav_selected.csv", "roll_corrections.csv"}) {
     const std::string a = slurp(dir / "run" / f), b = slurp(dir / "replay" / f);
@@ -55,19 +57,66 @@ void expect_replay_identical(const std::string& scenario, const std::vector<std:
   // The autonomous channel navigated: the comparison above compared real rows.
   const std::string nav = slurp(dir / "run" / "nav_autonomous.csv");
   EXPECT_GT(std::count(nav.begin(), nav.end(), '\n'), 3000);
+  return dir / "run";
 }
 
 TEST(RecordReplay, RollCorrectionsReplayByteIdentical) {
   // seed runs the refined roll correction; the seed's own method, too, depends only on the samples.
-  expect_replay_identical("seed", {"scenario.duration_s=40", "roll_correction.method=seed"});
+  expect_replay_identical("seed", {"scenario.duration_s=40", "roll_correction.method=seed"}, "roll_seed");
 }
 
 TEST(RecordReplay, ExactSamplesReplayByteIdentical) {
-  expect_replay_identical("seed-ideal", {"scenario.duration_s=40"});
+  expect_replay_identical("seed-ideal", {"scenario.duration_s=40"}, "exact");
 }
 
 TEST(RecordReplay, ModelledSensorsReplayByteIdentical) {
-  expect_replay_identical("seed", {"scenario.duration_s=40"});
+  expect_replay_identical("seed", {"scenario.duration_s=40"}, "modelled");
+}
+
+TEST(RecordReplay, SaturatedChannelReplaysByteIdentical) {
+  // a2 at ±2.2 g clips every y minimum from ~19 s (310 deg/s): the saturation bits must come
+  // back from sensors.csv, or the roll correction would take those extrema in the replay.
+  const fs::path run = expect_replay_identical(
+      "seed", {"scenario.duration_s=40", "sensors.redundant.channel_range_g=[0,2.2,0,0,0,0,0,0,0]"}, "saturated");
+  const std::string rolls = slurp(run / "roll_corrections.csv");
+  int saturated = 0;
+  for (std::size_t at = rolls.find(",saturated,"); at != std::string::npos; at = rolls.find(",saturated,", at + 1))
+    ++saturated;
+  EXPECT_GT(saturated, 20);
+}
+
+TEST(RecordReplay, SensorsWithoutTheHealthColumnsReplayAsUnsaturated) {
+  // An older recording: sensors.csv without health and saturated. It must still replay, and
+  // as healthy samples: the same as the recording with both words zeroed, and (a2 clipped in
+  // the recording) not the same as the run.
+  const std::vector<std::string> sets{"scenario.duration_s=40", "roll_correction.method=seed",
+                                      "sensors.redundant.channel_range_g=[0,2.2,0,0,0,0,0,0,0]"};
+  const fs::path run = expect_replay_identical("seed", sets, "old_format");
+  std::ifstream in(run / "sensors.csv");
+  std::ofstream old_file(run / "sensors_old.csv"), zeroed(run / "sensors_zeroed.csv");
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    const std::size_t cut = line.rfind(',', line.rfind(',') - 1);  // before health,saturated
+    old_file << line.substr(0, cut) << "\n";
+    zeroed << line.substr(0, cut) << (header ? ",health,saturated" : ",0,0") << "\n";
+    header = false;
+  }
+  old_file.close();
+  zeroed.close();
+  std::string nav[2];
+  for (int k = 0; k < 2; ++k) {
+    hins::sim::ReplayArgs rep;
+    rep.sensors = (run / (k == 0 ? "sensors_old.csv" : "sensors_zeroed.csv")).string();
+    rep.config = "seed";
+    rep.sets = sets;
+    rep.out = (run.parent_path() / ("replay_" + std::to_string(k))).string();
+    EXPECT_EQ(hins::sim::command_replay(rep), 0);
+    nav[k] = slurp(fs::path(rep.out) / "nav_autonomous.csv");
+  }
+  EXPECT_GT(std::count(nav[0].begin(), nav[0].end(), '\n'), 3000);
+  EXPECT_TRUE(nav[0] == nav[1]);
+  EXPECT_FALSE(nav[0] == slurp(run / "nav_autonomous.csv"));
 }
 
 }  // namespace

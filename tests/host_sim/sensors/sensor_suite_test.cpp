@@ -98,10 +98,25 @@ TEST(SensorSuite, ReferenceBoardRedundantChannelsSaturateAbove800DegPerSecond) {
   EXPECT_NEAR(at900.a_mps2[1], -8 * 9.80665, 1e-3);
 }
 
-TEST(SensorSuite, GyroBeyondItsRangeFlagsTheImu) {
+TEST(SensorSuite, GyroBeyondItsRangeFlagsTheImuAndThatAxis) {
   SensorSuite suite(SensorSuiteConfig{}, 3);
   const double w = 2100 * std::numbers::pi / 180;
-  EXPECT_NE(suite.measure(test::steady_interval(0, {0, 0, w}, {0, 0, -9.8}), 10'000).health & sensing::kImuSaturated, 0u);
+  const sensing::CycleSample s = suite.measure(test::steady_interval(0, {0, 0, w}, {0, 0, -9.8}), 10'000);
+  EXPECT_NE(s.health & sensing::kImuSaturated, 0u);
+  EXPECT_EQ(s.saturated & sensing::kSaturatedImuMask, sensing::saturated_gyro(2));  // (a1, a2, a4, a5 clip too)
+}
+
+TEST(SensorSuite, OneChannelsRangeOverrideSaturatesThatChannelOnly) {
+  // a2 as a ±1 g part: at 360 deg/s it reads -rho ω² = -1.6 g and clips; a3 (same |rho ω²|
+  // along z) stays at ±8 g and does not.
+  SensorSuiteConfig c;
+  c.redundant.range_override_mps2[1] = 9.80665;
+  SensorSuite suite(c, 3);
+  const sensing::CycleSample s = suite.measure(test::steady_interval(0, {kSpin, 0, 0}, {0, 0, 0}), 10'000);
+  EXPECT_EQ(s.saturated, sensing::saturated_channel(1));
+  EXPECT_NE(s.health & sensing::kRedundantSaturated, 0u);
+  EXPECT_NEAR(s.a_mps2[1], -9.80665, 1e-4);
+  EXPECT_NEAR(s.a_mps2[2], -0.4 * kSpin * kSpin, 0.02);
 }
 
 TEST(SensorSuite, ReferenceXGyroReadsTheSpinWithItsScaleFactor) {

@@ -41,14 +41,14 @@ TEST(TriadErrorModel, BiasPerAxisIsAddedExactly) {
   EXPECT_EQ(m.bias(), e.bias);
 }
 
-TEST(TriadErrorModel, AnySaturatedAxisFlagsTheSample) {
+TEST(TriadErrorModel, ASaturatedAxisFlagsThatAxisOnly) {
   TriadErrors e;
   e.range = 1.0;
   Rng rng(1);
   TriadErrorModel m(e, rng);
-  EXPECT_FALSE(m.apply({0.5, -0.5, 0.9}, 0.01, rng).saturated);
+  EXPECT_EQ(m.apply({0.5, -0.5, 0.9}, 0.01, rng).saturated_axes, 0u);
   const TriadSample s = m.apply({0.5, -1.5, 0.9}, 0.01, rng);
-  EXPECT_TRUE(s.saturated);
+  EXPECT_EQ(s.saturated_axes, 1u << 1);
   EXPECT_EQ(s.value.y(), -1.0);
 }
 

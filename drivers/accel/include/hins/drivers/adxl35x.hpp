@@ -61,7 +61,7 @@ struct Adxl35xSelfTest {
 
 struct AccelSample {  // one x,y,z set, chip axes, SI
   std::array<double, 3> mps2{};
-  bool saturated = false;
+  std::uint8_t saturated_axes = 0;  // bit k: chip axis k at full scale
 };
 
 class AccelSampleSink {

@@ -65,7 +65,7 @@ class ReferenceBoardSampleSource final : public sensing::CycleSampleSource {
   bool drain(int slot);
   void take_edges(int slot);
   void restart_stream(int slot);
-  bool window(int slot, std::int64_t from_us, std::int64_t to_us, double* out, bool& saturated);
+  bool window(int slot, std::int64_t from_us, std::int64_t to_us, double* out, std::uint8_t& saturated_axes);
   hal::GpioInput& irq(int slot) const { return *bus_.irq[reference_board::kChips[slot].irq_line]; }
 
   Bus bus_;

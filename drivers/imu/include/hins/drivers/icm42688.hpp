@@ -50,7 +50,7 @@ struct ImuSample {  // one FIFO record, chip axes, SI
   std::array<double, 3> gyro_radps{};
   std::array<double, 3> accel_mps2{};
   double temperature_c = 0;
-  bool saturated = false;
+  std::uint8_t saturated_axes = 0;  // bit k at full scale: gyro x,y,z = 0..2, accel x,y,z = 3..5
 };
 
 class ImuSampleSink {

@@ -16,8 +16,12 @@
 //
 // Switching: to ABINS when the selected |ω_x| >= switch_dps, back below switch_dps -
 // hysteresis_dps, and neither sooner than min_dwell_s after the previous switch. Forced, dwell
-// or not: ABINS when the x-gyro is saturated (health flag or |ω_x| >= gyro_range_dps) or
-// missing; the gyro when the redundant block is missing or saturated. enabled = false: the
+// or not: ABINS when the x-gyro is saturated (its bit in sensing::saturated_channels, or
+// |ω_x| >= gyro_range_dps) or the IMU is missing; the gyro when the redundant block is missing
+// or a channel the z-pair estimate needs (a3, a6, a8) is saturated. A saturated y-pair channel
+// (a2, a5) drops that pair only: ω_x then comes from the z pair alone (weight 1), twice the
+// variance for that cycle, no switch. a1, a4, a7, a9 do not enter ω_x; f_O_b_mps2 carries
+// whatever its channels read (saturated_channels says which clipped). enabled = false: the
 // gyro always, and nothing of ABINS is computed.
 #include <cstdint>
 
@@ -84,7 +88,7 @@ class HybridRateSwitch {
   struct XRate {
     double omega = 0, domega = 0;
   };
-  XRate abins_x_rate(const sensing::CycleSample& s, Eigen::Vector3d& f_O, double dt_s) const;
+  XRate abins_x_rate(const sensing::CycleSample& s, Eigen::Vector3d& f_O, double dt_s, double weight_y) const;
 
   AbinsConfig config_;  // as flown: geometry and calibration after the intake
   CalibrationIntake intake_;

@@ -42,8 +42,8 @@ struct RollInputs {
 };
 
 // Sets t_us, dt_us, f_y and f_z from the cycle sample (LateralSource has the channels). Valid
-// unless the source is missing; saturated when the source's saturation bit is set (the health
-// word does not say which channel, so both are).
+// unless the source is missing; each saturated when a channel it is made of is
+// (sensing::saturated_channels): a clipped y channel costs the y extrema only, z keeps correcting.
 void set_lateral_from_sample(const sensing::CycleSample& s, LateralSource source, RollInputs& in);
 
 enum class RollRejectReason : std::uint8_t {

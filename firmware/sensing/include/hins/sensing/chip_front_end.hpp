@@ -24,7 +24,7 @@ struct ChipTiming {
 
 struct WindowQuality {
   double extrapolated_us = 0;  // part of the window no delivered sample covers
-  bool saturated = false;      // a sample contributing to the window was at full scale
+  std::uint8_t saturated_axes = 0;  // bit k: a sample contributing to the window had axis k at full scale
 };
 
 class ChipFrontEnd {
@@ -42,7 +42,7 @@ class ChipFrontEnd {
   // One FIFO drain: begin_read at the time the FIFO level was read, then the samples oldest
   // first, then end_read.
   void begin_read(std::int64_t t_us);
-  void push(const double* values, bool saturated);
+  void push(const double* values, std::uint8_t saturated_axes);  // bit k: axis k at full scale
   void end_read();
   // A rising watermark edge. Call after the cycle's drain; then finish_cycle.
   void edge(std::int64_t t_us);
@@ -62,7 +62,7 @@ class ChipFrontEnd {
   struct Sample {
     std::int64_t index;
     std::array<double, kMaxAxes> value;
-    bool saturated;
+    std::uint8_t saturated_axes;
   };
   const Sample& at(int i) const { return ring_[(first_ + i) % kCapacity]; }
   double slope(int i, int axis, double period_us) const;

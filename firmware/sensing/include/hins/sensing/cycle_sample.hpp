@@ -24,14 +24,37 @@ struct CycleSample {
   std::array<double, kChipAxes> b_mps2{};                // optional raw chip axes
   // Health: a bit per source (see SampleHealth); 0 means every source delivered a full interval.
   std::uint32_t health = 0;
+  // Which channels clipped: a bit per channel (saturated_channel, saturated_gyro, saturated_acc),
+  // set when a chip sample inside the interval was at full scale. A saturated interval average
+  // is biased toward zero exactly where a spinning body's lateral force peaks, so consumers
+  // drop the channel, not the cycle (docs/roll-correction.md, docs/abins.md).
+  std::uint32_t saturated = 0;
 };
 
 enum SampleHealth : std::uint32_t {
   kImuMissing = 1u << 0,          // no gyro/accel data for the interval
   kRedundantMissing = 1u << 1,    // at least one redundant channel has no data
-  kImuSaturated = 1u << 2,
-  kRedundantSaturated = 1u << 3,
+  kImuSaturated = 1u << 2,        // some IMU axis clipped (saturated says which)
+  kRedundantSaturated = 1u << 3,  // some channel a1..a9 clipped (saturated says which)
 };
+
+// Bits of CycleSample::saturated: a1..a9 at 0..8, the IMU gyro body x,y,z at 16..18 and its
+// accelerometer body x,y,z at 19..21.
+constexpr std::uint32_t saturated_channel(int i) { return 1u << i; }  // a(i+1), i = 0..8
+constexpr std::uint32_t saturated_gyro(int axis) { return 1u << (16 + axis); }
+constexpr std::uint32_t saturated_acc(int axis) { return 1u << (19 + axis); }
+inline constexpr std::uint32_t kSaturatedRedundantMask = (1u << kRedundantChannels) - 1u;
+inline constexpr std::uint32_t kSaturatedImuMask = 0x3Fu << 16;
+
+// The channels to treat as clipped: CycleSample::saturated, and every channel of a source whose
+// block flag is set without a channel bit (a producer that knows only the block, e.g. a test
+// or an external source): not knowing which, all are suspect.
+constexpr std::uint32_t saturated_channels(const CycleSample& s) {
+  std::uint32_t m = s.saturated;
+  if ((s.health & kImuSaturated) && !(m & kSaturatedImuMask)) m |= kSaturatedImuMask;
+  if ((s.health & kRedundantSaturated) && !(m & kSaturatedRedundantMask)) m |= kSaturatedRedundantMask;
+  return m;
+}
 
 // Whatever produces the per-cycle sample: the driver chain on a board, a device-model chain in
 // simulation, or an exact injector/replayer. Called once per cycle by the sensing task.

@@ -19,7 +19,9 @@ namespace hins::sim {
 // The column sets of the product's formats: the contract between writers, readers and docs.
 namespace columns {
 const std::vector<std::string>& sensors();           // t, gyro_x..z, acc_x..z, a1..a9
-const std::vector<std::string>& sensors_optional();  // b1..b18
+const std::vector<std::string>& sensors_optional();  // sensors_chip_axes(), sensors_health()
+const std::vector<std::string>& sensors_chip_axes(); // b1..b18
+const std::vector<std::string>& sensors_health();    // health, saturated: the sample's two words
 const std::vector<std::string>& gnss();              // t, lat_deg..vel_std_mps
 const std::vector<std::string>& gnss_optional();     // t_rx
 const std::vector<std::string>& alt();               // t, h_m, std_m

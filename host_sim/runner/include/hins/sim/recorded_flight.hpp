@@ -1,6 +1,7 @@
 #pragma once
 // Replay: the inputs of a recorded flight (sensors.csv, and optionally gnss.csv, alt.csv,
 // truth.csv) fed to the firmware cycle by cycle, exactly as `run` injected them.
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -35,6 +36,8 @@ class RecordedFlight final : public CycleInputProvider {
   std::vector<std::int64_t> gnss_valid_us_;
   std::optional<std::size_t> gnss_lat_rad_col_, gnss_lon_rad_col_;  // exact radians, when recorded
   bool chip_axes_ = false;
+  std::array<std::size_t, sensing::kChipAxes> b_cols_{};       // b1..b18's columns, when recorded
+  std::optional<std::size_t> health_col_, saturated_col_;  // CycleSample's words, when recorded
   std::optional<NavRow> last_truth_;
   double distance_m_ = 0;
 };

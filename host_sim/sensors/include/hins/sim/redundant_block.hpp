@@ -28,6 +28,9 @@ struct RedundantBlockConfig {
   // Added to the drawn errors: known geometry for calibration and error-propagation tests.
   std::array<ChannelGeometryError, sensing::kRedundantChannels> fixed_errors{};
   ChannelErrors channel = reference_redundant_channel_errors();  // each channel, own turn-on bias
+  // Full scale of one channel instead of channel.range (a smaller-range part fitted in one
+  // place: robustness tests); 0: channel.range. Its LSB scales with it, as the part's would.
+  std::array<double, sensing::kRedundantChannels> range_override_mps2{};
 };
 
 void validate(const RedundantBlockConfig& config, std::string_view name);

@@ -4,6 +4,7 @@
 // instability, noise, range, quantisation):
 //   out_i = chain_i( ((I + misalignment)·in)_i )   ⇒   out = diag(1 + sf)(I + M)·in + b + n.
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <string_view>
 
@@ -48,7 +49,7 @@ void validate(const TriadErrors& errors, std::string_view name);
 
 struct TriadSample {
   Eigen::Vector3d value = Eigen::Vector3d::Zero();
-  bool saturated = false;
+  std::uint8_t saturated_axes = 0;  // bit k: a chip sample of axis k clipped
 };
 
 class TriadErrorModel {

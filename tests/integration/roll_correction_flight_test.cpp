@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "flight_csv.hpp"
 #include "hins/sim/commands.hpp"
 
 namespace fs = std::filesystem;
@@ -42,20 +43,7 @@ fs::path seed_with_segments(const std::string& name, const std::string& segments
   return dir / "scenario.toml";
 }
 
-std::vector<std::vector<std::string>> csv_rows(const fs::path& p) {
-  std::vector<std::vector<std::string>> rows;
-  std::ifstream in(p);
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    rows.push_back(f);
-  }
-  return rows;
-}
+using hins::test::csv_rows;
 
 struct FlightRoll {
   double mean_deg = 0, max_abs_deg = 0;  // roll error over [from_s, to_s]

@@ -8,31 +8,18 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "flight_csv.hpp"
 #include "hins/sim/commands.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::vector<std::string>> csv_rows(const fs::path& p) {
-  std::vector<std::vector<std::string>> rows;
-  std::ifstream in(p);
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    rows.push_back(f);
-  }
-  return rows;
-}
+using hins::test::csv_rows;
 
 struct SaturatedFlight {
   double mean_deg = 0, max_abs_deg = 0;  // autonomous roll error from 60 s

@@ -132,6 +132,26 @@ TEST(BadInput, SensorRowOffTheCycleGridIsRejected) {
   EXPECT_FALSE(fs::exists(d / "out"));
 }
 
+TEST(BadInput, SaturationWordThatIsNoBitWordIsRejected) {
+  const fs::path d = scratch("saturated_word");
+  write(d / "tiny.toml", kMinimal);
+  write(d / "sensors.csv",
+        "t,gyro_x,gyro_y,gyro_z,acc_x,acc_y,acc_z,a1,a2,a3,a4,a5,a6,a7,a8,a9,health,saturated\n"
+        "0.01,0,0,0,0,0,-9.8,0,0,0,0,0,0,0,0,0,8,2\n"
+        "0.02,0,0,0,0,0,-9.8,0,0,0,0,0,0,0,0,0,8,2.5\n");
+  hins::sim::ReplayArgs a;
+  a.sensors = (d / "sensors.csv").string();
+  a.config = (d / "tiny.toml").string();
+  a.out = (d / "out").string();
+  try {
+    hins::sim::command_replay(a);
+    ADD_FAILURE() << "accepted a saturation word of 2.5";
+  } catch (const hins::sim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sensors.csv:3: column 'saturated'"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(d / "out"));
+}
+
 TEST(BadInput, CommandLineErrorsAreUsageErrors) {
   EXPECT_THROW(hins::sim::parse_run_args({"seed"}), hins::sim::UsageError);                       // no --out
   EXPECT_THROW(hins::sim::parse_run_args({"seed", "--out", "x", "--frob"}), hins::sim::UsageError);

@@ -8,9 +8,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "flight_csv.hpp"
 #include "hins/sim/commands.hpp"
@@ -26,6 +29,7 @@ struct SaturatedFlight {
   // roll_corrections.csv from 60 s: [channel y/z][kind min/max] accepted and rejected-saturated
   int accepted[2][2] = {}, saturated[2][2] = {};
   int saturated_samples = 0;  // sensors.csv rows with a2's saturation bit
+  int abins_switches = 0;     // summary.json
 };
 
 constexpr double kFrom_s = 60;
@@ -59,11 +63,14 @@ SaturatedFlight fly(const char* method) {
   }
   for (const auto& row : csv_rows(out / "sensors.csv"))
     if (std::stoul(row.back()) & (1u << 1)) ++f.saturated_samples;
+  std::ifstream summary(out / "summary.json");
+  f.abins_switches = nlohmann::json::parse(summary)["abins"]["switch_count"].get<int>();
   std::cout << method << ", a2 at ±2.2 g: roll error from " << kFrom_s << " s mean " << f.mean_deg << " deg, max "
             << f.max_abs_deg << " deg; accepted y min/max " << f.accepted[0][0] << "/" << f.accepted[0][1]
             << ", z min/max " << f.accepted[1][0] << "/" << f.accepted[1][1] << "; rejected saturated y min/max "
             << f.saturated[0][0] << "/" << f.saturated[0][1] << ", z " << f.saturated[1][0] + f.saturated[1][1]
-            << "; " << f.saturated_samples << " samples with a2 clipped\n";
+            << "; " << f.saturated_samples << " samples with a2 clipped; " << f.abins_switches
+            << " ABINS switches\n";
   return f;
 }
 
@@ -79,6 +86,8 @@ TEST(RollSaturatedChannelFlight, SaturatedYChannelRejectsItsExtremaAndZKeepsTheR
   // The refined fit spans half a revolution, so the y maxima's windows reach the clipped
   // minimum too: rejected as saturated as well.
   EXPECT_GT(refined.saturated[0][1], 80);
+  // ABINS took ω_x from the z pair alone while a2 clipped: the one switch of the spin-up only.
+  EXPECT_EQ(refined.abins_switches, 1);
   EXPECT_LT(std::fabs(refined.mean_deg), 0.003);
   EXPECT_LT(refined.max_abs_deg, 0.02);
 

@@ -113,43 +113,38 @@ TEST(BadInput, MalformedSensorRowStopsReplayBeforeAnyOutput) {
   EXPECT_FALSE(fs::exists(d / "out"));
 }
 
-TEST(BadInput, SensorRowOffTheCycleGridIsRejected) {
-  const fs::path d = scratch("grid");
+// Replays sensors_csv with the minimal scenario: it must stop with an InputError whose message
+// holds `expected`, before any output.
+void expect_replay_rejected(const std::string& name, const std::string& sensors_csv, const std::string& expected) {
+  const fs::path d = scratch(name);
   write(d / "tiny.toml", kMinimal);
-  write(d / "sensors.csv",
-        "t,gyro_x,gyro_y,gyro_z,acc_x,acc_y,acc_z,a1,a2,a3,a4,a5,a6,a7,a8,a9\n"
-        "0.015,0,0,0,0,0,-9.8,0,0,0,0,0,0,0,0,0\n");
+  write(d / "sensors.csv", sensors_csv);
   hins::sim::ReplayArgs a;
   a.sensors = (d / "sensors.csv").string();
   a.config = (d / "tiny.toml").string();
   a.out = (d / "out").string();
   try {
     hins::sim::command_replay(a);
-    ADD_FAILURE() << "accepted a row off the 10 ms grid";
+    ADD_FAILURE() << "accepted " << sensors_csv;
   } catch (const hins::sim::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("sensors.csv:2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(d / "out"));
 }
 
+TEST(BadInput, SensorRowOffTheCycleGridIsRejected) {
+  expect_replay_rejected("grid",
+                         "t,gyro_x,gyro_y,gyro_z,acc_x,acc_y,acc_z,a1,a2,a3,a4,a5,a6,a7,a8,a9\n"
+                         "0.015,0,0,0,0,0,-9.8,0,0,0,0,0,0,0,0,0\n",
+                         "sensors.csv:2");
+}
+
 TEST(BadInput, SaturationWordThatIsNoBitWordIsRejected) {
-  const fs::path d = scratch("saturated_word");
-  write(d / "tiny.toml", kMinimal);
-  write(d / "sensors.csv",
-        "t,gyro_x,gyro_y,gyro_z,acc_x,acc_y,acc_z,a1,a2,a3,a4,a5,a6,a7,a8,a9,health,saturated\n"
-        "0.01,0,0,0,0,0,-9.8,0,0,0,0,0,0,0,0,0,8,2\n"
-        "0.02,0,0,0,0,0,-9.8,0,0,0,0,0,0,0,0,0,8,2.5\n");
-  hins::sim::ReplayArgs a;
-  a.sensors = (d / "sensors.csv").string();
-  a.config = (d / "tiny.toml").string();
-  a.out = (d / "out").string();
-  try {
-    hins::sim::command_replay(a);
-    ADD_FAILURE() << "accepted a saturation word of 2.5";
-  } catch (const hins::sim::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("sensors.csv:3: column 'saturated'"), std::string::npos) << e.what();
-  }
-  EXPECT_FALSE(fs::exists(d / "out"));
+  expect_replay_rejected("saturated_word",
+                         "t,gyro_x,gyro_y,gyro_z,acc_x,acc_y,acc_z,a1,a2,a3,a4,a5,a6,a7,a8,a9,health,saturated\n"
+                         "0.01,0,0,0,0,0,-9.8,0,0,0,0,0,0,0,0,0,8,2\n"
+                         "0.02,0,0,0,0,0,-9.8,0,0,0,0,0,0,0,0,0,8,2.5\n",
+                         "sensors.csv:3: column 'saturated'");
 }
 
 TEST(BadInput, CommandLineErrorsAreUsageErrors) {

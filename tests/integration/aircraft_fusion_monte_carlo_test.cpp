@@ -18,8 +18,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <map>
 #include <cstdio>
 #include <filesystem>
@@ -122,8 +124,15 @@ TEST(AircraftFusionMonteCarlo, NeesInsideItsBandAndPositionBelowTheReceiverSigma
   // Horizontal squared error per run: every cycle from 60 s (the RMS); at the epochs, and
   // the filter's own variance there (what it predicts the RMS to be).
   std::vector<double> mse_cycles, mse_epochs, predicted_epochs;
+  // Per axis: the position error squared over the filter's variance, north/east/down (1 each).
+  std::array<double, 3> normalised_sq{};
+  std::uint64_t normalised_n = 0;
   int rejected = 0;
-  for (int seed = 1; seed <= kRuns; ++seed) {
+  // HINS_MC_FIRST_SEED: another set of N seeds (docs/fusion.md compares seeds 1-20 with 21-40).
+  const char* first_env = std::getenv("HINS_MC_FIRST_SEED");
+  const int first = first_env != nullptr ? std::atoi(first_env) : 1;
+  ASSERT_GE(first, 1) << "HINS_MC_FIRST_SEED";
+  for (int seed = first; seed < first + kRuns; ++seed) {
     const fs::path dir = fs::path(::testing::TempDir()) / ("hins_aircraft_mc_" + std::to_string(seed));
     fs::remove_all(dir);
     hins::sim::RunArgs a{"aircraft-2h", dir.string(), {}, static_cast<std::uint64_t>(seed), false};
@@ -134,13 +143,13 @@ TEST(AircraftFusionMonteCarlo, NeesInsideItsBandAndPositionBelowTheReceiverSigma
     };
     const std::size_t c_t_rx = col("t_rx"), c_nis_pos = col("nis_pos"), c_nis_vel = col("nis_vel"),
                       c_pos = col("nees_pos"), c_vel = col("nees_vel"), c_att = col("nees_att"),
-                      c_sn = col("pos_std_n_m"), c_se = col("pos_std_e_m");
+                      c_sn = col("pos_std_n_m"), c_se = col("pos_std_e_m"), c_sd = col("pos_std_d_m");
     const hins::sim::CsvTable e = hins::sim::read_csv(dir / "errors_corrected.csv", hins::sim::error_columns());
-    std::map<std::int64_t, double> horizontal_sq;  // by cycle
+    std::map<std::int64_t, std::array<double, 3>> error_ned;  // by cycle
     double sum_cycles = 0;
     std::size_t n_cycles = 0;
     for (const auto& r : e.rows) {
-      horizontal_sq[std::llround(r[0] * 100)] = r[1] * r[1] + r[2] * r[2];
+      error_ned[std::llround(r[0] * 100)] = {r[1], r[2], r[3]};
       if (r[0] >= 60.0) {
         sum_cycles += r[1] * r[1] + r[2] * r[2];
         ++n_cycles;
@@ -159,8 +168,12 @@ TEST(AircraftFusionMonteCarlo, NeesInsideItsBandAndPositionBelowTheReceiverSigma
       nis_pos += r[c_nis_pos];
       nis_vel += r[c_nis_vel];
       ++nis_n;
+      const std::array<double, 3>& d = error_ned.at(std::llround(r[c_t_rx] * 100));
+      const std::size_t c_std[3] = {c_sn, c_se, c_sd};
+      for (int k = 0; k < 3; ++k) normalised_sq[k] += d[k] * d[k] / (r[c_std[k]] * r[c_std[k]]);
+      ++normalised_n;
       if (r[c_t_rx] >= 60.0) {
-        sum_epochs += horizontal_sq.at(std::llround(r[c_t_rx] * 100));
+        sum_epochs += d[0] * d[0] + d[1] * d[1];
         sum_predicted += r[c_sn] * r[c_sn] + r[c_se] * r[c_se];
         ++n_epochs;
       }
@@ -185,7 +198,8 @@ TEST(AircraftFusionMonteCarlo, NeesInsideItsBandAndPositionBelowTheReceiverSigma
   // The receiver's horizontal position sigma (sensors.gnss defaults): white 0.3 m and correlated
   // 1.0 m per axis, two axes.
   const double sigma_h = std::sqrt(2 * (0.3 * 0.3 + 1.0 * 1.0));
-  std::printf("aircraft-2h Monte-Carlo, N = %d, %zu epochs each\n", kRuns, nees_pos.sum.size());
+  std::printf("aircraft-2h Monte-Carlo, N = %d (seeds %d-%d), %zu epochs each\n", kRuns, first, first + kRuns - 1,
+              nees_pos.sum.size());
   std::printf("  band of the %d-run average NEES: [%.3f, %.3f]\n", kRuns, lo, hi);
   const struct {
     const char* name;
@@ -196,6 +210,9 @@ TEST(AircraftFusionMonteCarlo, NeesInsideItsBandAndPositionBelowTheReceiverSigma
                 "the indicator's autocorrelation time %.0f s, so a consistent filter's fraction is 95 +- %.1f %%\n",
                 q.name, q.b.run_mean.mean, q.b.run_mean.standard_error, 100 * q.b.inside, q.b.tau_epochs,
                 100 * q.b.inside_std);
+  std::printf("  position error squared over the filter's variance, north/east/down: %.3f/%.3f/%.3f (1 expected)\n",
+              normalised_sq[0] / static_cast<double>(normalised_n), normalised_sq[1] / static_cast<double>(normalised_n),
+              normalised_sq[2] / static_cast<double>(normalised_n));
   std::printf("  NIS position %.3f, velocity %.3f (3 expected); %d measurements rejected by the gate\n",
               nis_pos / static_cast<double>(nis_n), nis_vel / static_cast<double>(nis_n), rejected);
   std::printf("  corrected horizontal position RMS from 60 s: %.3f +- %.3f m = %.3f x the receiver's horizontal sigma "

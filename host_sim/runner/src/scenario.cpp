@@ -53,6 +53,7 @@ TrajectorySpec parse_trajectory(ConfigTable root, const std::filesystem::path& f
     m.name = g.string("name", "segment " + std::to_string(i + 1));
     m.duration_s = g.require_number("duration_s", {0.01, 1e7});
     m.accel_body_mps2 = g.vec3("accel_body_mps2", Eigen::Vector3d::Zero(), {-2000, 2000});
+    m.accel_ned_mps2 = g.vec3("accel_ned_mps2", Eigen::Vector3d::Zero(), {-2000, 2000});
     m.euler_accel_dps2 = g.vec3("euler_accel_dps2", Eigen::Vector3d::Zero(), {-1e5, 1e5});
     if (g.has("euler_rate_dps")) m.euler_rate_dps = g.vec3("euler_rate_dps", Eigen::Vector3d::Zero(), {-10000, 10000});
     m.hold_height = g.boolean("hold_height", false);

@@ -17,7 +17,7 @@ EulerKinematics PlannedSegment::euler_at(double t_s) const {
 }
 
 Eigen::Vector3d PlannedSegment::accel_n_mps2(const Eigen::Matrix3d& c_nb) const {
-  Eigen::Vector3d a_n = c_nb * accel_body_mps2;
+  Eigen::Vector3d a_n = c_nb * accel_body_mps2 + accel_ned_mps2;
   if (hold_height) a_n.z() = 0;
   return a_n;
 }
@@ -41,6 +41,7 @@ MotionPlan::MotionPlan(const TrajectorySpec& spec)
     if (in.euler_rate_dps) seg.at_start.rate_radps = kRadPerDeg * *in.euler_rate_dps;
     seg.at_start.accel_radps2 = kRadPerDeg * in.euler_accel_dps2;
     seg.accel_body_mps2 = in.accel_body_mps2;
+    seg.accel_ned_mps2 = in.accel_ned_mps2;
     seg.hold_height = in.hold_height;
     next = seg.euler_at(time_of_step(seg.end_cycle * steps_per_cycle_));
     next.accel_radps2.setZero();

@@ -67,6 +67,10 @@ void validate(const TrajectorySpec& spec) {
     const std::string name = segment_name(spec, i);
     covered += cycle_count(seg.duration_s, spec.cycle_s, name + ".duration_s");
     require_finite(seg.accel_body_mps2, name + ".accel_body_mps2");
+    require_finite(seg.accel_ned_mps2, name + ".accel_ned_mps2");
+    if (seg.hold_height && seg.accel_ned_mps2.z() != 0)
+      reject(name + ".accel_ned_mps2", "has a down part (" + str(seg.accel_ned_mps2.z()) +
+                                           " m/s^2) in a hold_height segment, which keeps a_down = 0");
     require_finite(seg.euler_accel_dps2, name + ".euler_accel_dps2");
     if (seg.euler_rate_dps) require_finite(*seg.euler_rate_dps, name + ".euler_rate_dps");
   }

@@ -67,6 +67,7 @@ TEST(TrajectorySpecValidation, RejectsNonFiniteValuesAndPolesWithTheFieldName) {
   expect_rejected([](TrajectorySpec& s) { s.start.v_ned_mps.y() = kNaN; }, "start.v_ned_mps");
   expect_rejected([](TrajectorySpec& s) { s.segments[1].accel_body_mps2.x() = kNaN; }, "accel_body_mps2");
   expect_rejected([](TrajectorySpec& s) { s.segments[1].euler_accel_dps2.z() = kNaN; }, "euler_accel_dps2");
+  expect_rejected([](TrajectorySpec& s) { s.segments[1].accel_ned_mps2.y() = INFINITY; }, "accel_ned_mps2");
   expect_rejected([](TrajectorySpec& s) { s.segments[2].euler_rate_dps = Eigen::Vector3d(kNaN, 0, 0); },
                   "euler_rate_dps");
   expect_rejected([](TrajectorySpec& s) { s.steps_per_cycle = 0; }, "steps_per_cycle");
@@ -80,6 +81,8 @@ TEST(TrajectorySpecValidation, RejectsHoldingHeightWhileClimbing) {
         s.start.v_ned_mps.z() = -3;
       },
       "hold_height");
+  // A hold keeps a_down = 0: a down part of the NED acceleration would never act.
+  expect_rejected([](TrajectorySpec& s) { s.segments[2].accel_ned_mps2 = {0, 3, -1}; }, "accel_ned_mps2");
   // Entering a hold after a climb is a velocity jump: refused when the generator gets there.
   TrajectorySpec spec = good_spec();
   spec.segments[1].accel_body_mps2 = {0, 0, -1};  // level attitude: climbs

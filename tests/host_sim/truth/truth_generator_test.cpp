@@ -2,7 +2,9 @@
 // and the specific force it reports are what its own trajectory actually does.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <numbers>
 #include <stdexcept>
@@ -193,6 +195,50 @@ TEST(TruthHoldHeight, DropsTheVerticalPartOfAPitchedThrust) {
     EXPECT_EQ(p.v_ned_mps.z(), 0.0);
     EXPECT_NEAR(p.v_ned_mps.x(), 20 * std::cos(10 * kDeg) * p.t_s, 1e-10);
   }
+}
+
+// A level cruise north at 400 m/s, spinning at 360 deg/s, then 10 s of 3 m/s^2 east in NED (the
+// lift tilted sideways, which body-axis accelerations cannot give on a spinning body) and back
+// to straight flight. The NED velocity changes by exactly a T, the height holds, and the
+// specific force is f_n = a_n + (2 w_ie + w_en) x v_n - g_n throughout (closed form).
+TEST(TruthNedAcceleration, TiltsTheLiftOfASpinningCruiseAndChangesTheVelocityByAT) {
+  const double a_e = 3.0, t_man = 10.0;
+  TrajectorySpec spec = spec_at_48_5({{.name = "cruise", .duration_s = 5.0, .hold_height = true},
+                                      {.name = "tilted", .duration_s = t_man, .accel_ned_mps2 = {0, a_e, 0},
+                                       .hold_height = true},
+                                      {.name = "straight", .duration_s = 5.0, .hold_height = true}},
+                                     20.0);
+  spec.start.v_ned_mps = {400, 0, 0};
+  spec.start.euler_rate_dps = {360, 0, 0};
+  TruthGenerator gen(spec);
+  double max_f_err = 0, max_tilt_deg = 0, max_v_err = 0;
+  while (!gen.done()) {
+    const TruthPoint& p = gen.next_interval().end;
+    const double t = p.t_s;
+    const double in_man = std::clamp(t - 5.0, 0.0, t_man);
+    max_v_err = std::max(max_v_err, (p.v_ned_mps - Eigen::Vector3d(400, a_e * in_man, 0)).norm());
+    EXPECT_NEAR(p.h_m, 500.0, 1e-7) << t;
+    const truth::Geodetic g = truth::make_geodetic(p.lat_rad, p.lon_rad, p.h_m);
+    const Eigen::Vector3d v = p.v_ned_mps;
+    const double rn = normal_radius(p.lat_rad) + p.h_m, rm = meridian_radius(p.lat_rad) + p.h_m;
+    const Eigen::Vector3d omega_en(v.y() / rn, -v.x() / rm, -v.y() * std::tan(p.lat_rad) / rn);
+    const Eigen::Vector3d omega_ie = kEarthRate_radps * Eigen::Vector3d(std::cos(p.lat_rad), 0, -std::sin(p.lat_rad));
+    const Eigen::Vector3d a_n = (t > 5.0 && t <= 5.0 + t_man) ? Eigen::Vector3d(0, a_e, 0) : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d g_n = truth::ned_to_ecef(g).transpose() * truth::normal_gravity_e_mps2(g);
+    const Eigen::Vector3d f_n = a_n + (2 * omega_ie + omega_en).cross(v) - g_n;
+    max_f_err = std::max(max_f_err, (p.q_nb * p.f_b_mps2 - f_n).norm());
+    const double tilt_deg = std::atan2(f_n.y(), -f_n.z()) / kDeg;
+    if (t > 5.0 && t <= 5.0 + t_man) {
+      // East of the vertical by atan(a / g), less the Coriolis tilt west (2 W sin L V / g, 0.26 deg).
+      EXPECT_NEAR(tilt_deg, std::atan(a_e / g_n.z()) / kDeg, 0.3) << t;
+      max_tilt_deg = std::max(max_tilt_deg, tilt_deg);
+    }
+  }
+  EXPECT_LT(max_v_err, 1e-10);
+  EXPECT_LT(max_f_err, 1e-9);
+  EXPECT_GT(max_tilt_deg, 16.5);
+  std::printf("NED acceleration: velocity %.3g m/s, specific force %.3g m/s^2, lift tilt %.3f deg\n", max_v_err,
+              max_f_err, max_tilt_deg);
 }
 
 // A motion with every kind of term: tumbling attitude, rotating lateral thrust, climb, heading.

@@ -1,7 +1,9 @@
 #pragma once
 // What the truth generator is asked to fly: a start state and a list of motion segments.
 // Within a segment the Euler angles are quadratic in time and the Earth-relative acceleration
-// is fixed in body axes (dv_n/dt = C_nb a_b, so a thrust along the spin axis is roll-invariant).
+// is fixed in body axes plus fixed in NED: dv_n/dt = C_nb a_b + a_n. A thrust along the spin axis
+// is roll-invariant in body axes; a sustained lateral manoeuvre on a spinning body (a turn, the
+// lift tilted) is only expressible in NED, where it does not rotate with the spin.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -21,11 +23,14 @@ struct TrajectoryStart {
 struct MotionSegment {
   std::string name = {};
   double duration_s = 0;                                       // a positive multiple of cycle_s
-  Eigen::Vector3d accel_body_mps2 = Eigen::Vector3d::Zero();   // a_b: dv_n/dt = C_nb a_b
+  Eigen::Vector3d accel_body_mps2 = Eigen::Vector3d::Zero();   // a_b: dv_n/dt = C_nb a_b + a_n
+  Eigen::Vector3d accel_ned_mps2 = Eigen::Vector3d::Zero();    // a_n, constant over the segment
   Eigen::Vector3d euler_accel_dps2 = Eigen::Vector3d::Zero();  // constant over the segment
   std::optional<Eigen::Vector3d> euler_rate_dps = std::nullopt;  // rates set at the segment start
   // v_down := 0 and a_down := 0: the height stays constant, following the ellipsoid. The
-  // incoming v_down must already be ~0 (a velocity jump has no finite specific force).
+  // incoming v_down must already be ~0 (a velocity jump has no finite specific force). The down
+  // part of C_nb a_b is dropped; a non-zero down part of accel_ned_mps2 is refused (it would
+  // never act).
   bool hold_height = false;
 };
 

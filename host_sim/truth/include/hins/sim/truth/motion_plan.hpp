@@ -20,12 +20,13 @@ struct PlannedSegment {
   double t0_s = 0;
   EulerKinematics at_start;                     // accel_radps2 is constant over the segment
   Eigen::Vector3d accel_body_mps2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_ned_mps2 = Eigen::Vector3d::Zero();
   bool hold_height = false;
 
   EulerKinematics euler_at(double t_s) const;
-  // dv_n/dt for the attitude C_nb (the down component removed when holding height).
+  // dv_n/dt = C_nb a_b + a_n for the attitude C_nb (the down component removed when holding height).
   Eigen::Vector3d accel_n_mps2(const Eigen::Matrix3d& c_nb) const;
-  bool accelerates() const { return !accel_body_mps2.isZero(0.0); }
+  bool accelerates() const { return !accel_body_mps2.isZero(0.0) || !accel_ned_mps2.isZero(0.0); }
 };
 
 class MotionPlan {

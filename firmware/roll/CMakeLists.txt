@@ -3,6 +3,7 @@
 add_library(hins_roll STATIC
   src/roll_correction_config.cpp
   src/lift_phase.cpp
+  src/kinematic_acceleration_estimate.cpp
   src/lateral_history.cpp
   src/roll_extremum_detector.cpp
   src/extremum_fit.cpp

@@ -185,8 +185,11 @@ void FirmwareApp::nav_autonomous() {
   alt_loop_.correct(s, sample_.t_us, autonomous_increment_.dt_s);
   // The roll measurement's expected lift carries the Coriolis tilt 2 Omega x v (0.26 deg at
   // 400 m/s), so its velocity's error tilts it: -0.00065 deg per m/s north. While GNSS is valid
-  // the corrected velocity gives it; the channel's own position and velocity still take no fix.
-  roll_.correct(sample_, gnss_valid() ? corrected_.state().v_ned_mps : s.v_ned_mps, s);
+  // the corrected velocity gives it, and its change over 2 s the manoeuvre's acceleration (a
+  // 3 m/s^2 turn tilts the lift 17 deg); the channel's own position and velocity take no fix.
+  const bool gnss = gnss_valid();
+  lift_acceleration_.update(sample_.t_us, corrected_.state().v_ned_mps, gnss);
+  roll_.correct(sample_, gnss ? corrected_.state().v_ned_mps : s.v_ned_mps, lift_acceleration_.a_n_mps2(s.q_nb), s);
   autonomous_mode_ = rate_.source == abins::RateSource::abins ? ChannelMode::abins : ChannelMode::gyro;
 }
 

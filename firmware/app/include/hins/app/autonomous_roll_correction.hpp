@@ -4,7 +4,7 @@
 // gains two calls per cycle.
 //
 //   autonomous_.update(roll_.condition(increment));          // before the step
-//   roll_.correct(sample, v_lift_ned_mps, autonomous_.mutable_state());  // after it
+//   roll_.correct(sample, v_lift_ned_mps, a_lift_ned_mps2, autonomous_.mutable_state());  // after it
 //
 // condition() takes the estimated roll-rate scale error out of the x increment when the config
 // asks for increment feedback, and keeps the spin rate the channel integrates (the hybrid
@@ -26,9 +26,11 @@ class AutonomousRollCorrection {
   void reset();
 
   nav::ImuIncrement condition(const nav::ImuIncrement& inc);
-  // v_lift_ned_mps: the velocity the expected lift is formed with (eq. (1) with the Coriolis and
-  // transport terms); the channel's own until a corrected channel provides a better one.
-  void correct(const sensing::CycleSample& s, const Eigen::Vector3d& v_lift_ned_mps, nav::NavState& state);
+  // v_lift_ned_mps and a_lift_ned_mps2: the velocity and kinematic acceleration the expected lift
+  // is formed with (expected_specific_force_n: eq. (1) with the Coriolis and transport terms); the
+  // channel's own velocity and 0 until a corrected channel provides better ones.
+  void correct(const sensing::CycleSample& s, const Eigen::Vector3d& v_lift_ned_mps,
+               const Eigen::Vector3d& a_lift_ned_mps2, nav::NavState& state);
 
   // This cycle's result (records for roll_corrections.csv); cleared by condition().
   const roll::RollCorrectionResult& result() const { return result_; }

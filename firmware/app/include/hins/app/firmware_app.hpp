@@ -19,6 +19,7 @@
 #include "hins/nav/altitude_aiding_loop.hpp"
 #include "hins/nav/static_alignment.hpp"
 #include "hins/nav/strapdown.hpp"
+#include "hins/roll/kinematic_acceleration_estimate.hpp"
 #include "hins/sched/cyclic_executive.hpp"
 #include "hins/sensing/aiding_samples.hpp"
 #include "hins/sensing/cycle_sample.hpp"
@@ -136,6 +137,7 @@ class FirmwareApp {
 
   nav::Strapdown autonomous_;
   AutonomousRollCorrection roll_;
+  roll::KinematicAccelerationEstimate lift_acceleration_;  // a_n of the expected lift, from the corrected v
   ChannelMode autonomous_mode_ = ChannelMode::align;
   bool handed_over_ = false;  // the autonomous channel navigates on its own (after launch)
   nav::AltitudeAidingLoop alt_loop_;

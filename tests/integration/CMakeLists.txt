@@ -12,3 +12,4 @@ add_test(NAME RollMonteCarloSeed.TwentyRunsBothMethods
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/host_sim/tools/roll_monte_carlo.py --runs 20 --check
                  --sim $<TARGET_FILE:hins-sim> --work ${CMAKE_CURRENT_BINARY_DIR}/roll_monte_carlo)
 set_tests_properties(RollMonteCarloSeed.TwentyRunsBothMethods PROPERTIES LABELS long TIMEOUT 3600)
+hins_add_test(integration_roll_tilted_lift_flight_test SOURCES roll_tilted_lift_flight_test.cpp LIBS hins_sim_cli TIMEOUT 300)

@@ -2,8 +2,9 @@
 // flight in hins-sim: 60 s of cruise, 20 s with 3 m/s² east in NED (accel_ned_mps2: the lift
 // tilted east by atan(3/9.81) = 17 deg, which body-axis accelerations cannot give on a body
 // spinning at 360 deg/s), 20 s straight, 20 s with 3 m/s² west, 50 s straight. The refined
-// method forms its expected lift with the corrected channel's acceleration over 2 s
-// (KinematicAccelerationEstimate); the seed's method assumes the lift up and errs by the tilt.
+// method forms its expected lift with the corrected channel's acceleration over 4 s and measures
+// nothing while that is still changing (KinematicAccelerationEstimate); the seed's method assumes
+// the lift up and errs by the tilt.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -61,8 +62,13 @@ hold_height = true
 
 )";
 
-// The autonomous channel's roll error (errors_autonomous.csv) of seed.toml flown with kSegments.
-hins::sim::CsvTable fly_tilted(const std::string& method) {
+struct TiltedFlight {
+  hins::sim::CsvTable errors;                  // errors_autonomous.csv
+  std::vector<std::pair<double, bool>> fixes;  // roll_corrections.csv: t_extremum, accepted
+};
+
+// seed.toml flown with kSegments.
+TiltedFlight fly_tilted(const std::string& method) {
   std::ifstream seed(fs::path(HINS_SOURCE_DIR) / "host_sim/scenarios/seed.toml");
   std::stringstream text;
   text << seed.rdbuf();
@@ -77,9 +83,20 @@ hins::sim::CsvTable fly_tilted(const std::string& method) {
   hins::sim::RunArgs a{(dir / "scenario.toml").string(), (dir / "out").string(),
                        {"roll_correction.method=" + method}, std::nullopt, false};
   EXPECT_EQ(hins::sim::command_run(a), 0);
-  return hins::sim::read_csv(dir / "out/errors_autonomous.csv",
-                             {"t", "dn_m", "de_m", "dd_m", "dvn_mps", "dve_mps", "dvd_mps", "droll_deg", "dpitch_deg",
-                              "dyaw_deg"});
+  TiltedFlight f;
+  f.errors = hins::sim::read_csv(dir / "out/errors_autonomous.csv",
+                                 {"t", "dn_m", "de_m", "dd_m", "dvn_mps", "dve_mps", "dvd_mps", "droll_deg",
+                                  "dpitch_deg", "dyaw_deg"});
+  std::ifstream records(dir / "out/roll_corrections.csv");
+  std::string line;
+  std::getline(records, line);  // t_extremum,t_applied,channel,kind,roll_before_deg,roll_after_deg,innovation_deg,accepted,...
+  while (std::getline(records, line)) {
+    std::stringstream ss(line);
+    std::string field[8];
+    for (std::string& x : field) std::getline(ss, x, ',');
+    f.fixes.emplace_back(std::stod(field[0]), field[7] == "1");
+  }
+  return f;
 }
 
 struct Span {
@@ -100,8 +117,8 @@ Span roll_error(const hins::sim::CsvTable& e, double from_s, double to_s) {
 }
 
 TEST(RollTiltedLiftFlight, RefinedKeepsTheRollThroughTheManoeuvreSeedErrsByTheTilt) {
-  const hins::sim::CsvTable refined = fly_tilted("refined");
-  const hins::sim::CsvTable seed = fly_tilted("seed");
+  const TiltedFlight refined_flight = fly_tilted("refined");
+  const hins::sim::CsvTable &refined = refined_flight.errors, seed = fly_tilted("seed").errors;
   struct Window {
     const char* what;
     double from_s, to_s;
@@ -117,17 +134,26 @@ TEST(RollTiltedLiftFlight, RefinedKeepsTheRollThroughTheManoeuvreSeedErrsByTheTi
     std::printf("%-24s refined mean %+.5f max %.4f deg | seed mean %+8.3f max %6.3f deg\n", windows[i].what,
                 r[i].mean_deg, r[i].max_abs_deg, s[i].mean_deg, s[i].max_abs_deg);
   }
-  // Refined, honest bounds (measured: mean +0.0073, max 0.21 deg from 60 s). The issue's targets
-  // (|mean| 0.003, max 0.1 deg) hold in straight flight; inside and just after the manoeuvre the
-  // expected lift carries the 2 s velocity difference's error, 0.01-0.02 m/s² (0.06-0.12 deg),
-  // and its lag at the end of the manoeuvre (rejected, the roll held: +0.18 deg at 113 s).
-  EXPECT_LT(std::fabs(r[0].mean_deg), 0.015);
-  EXPECT_LT(r[0].max_abs_deg, 0.3);
-  EXPECT_LT(r[1].max_abs_deg, 0.01);
-  EXPECT_LT(std::fabs(r[1].mean_deg), 0.003);
-  for (int i = 2; i <= 5; ++i) EXPECT_LT(r[i].max_abs_deg, 0.3) << windows[i].what;
-  EXPECT_LT(r[6].max_abs_deg, 0.02);  // back to straight-flight accuracy
-  EXPECT_LT(std::fabs(r[6].mean_deg), 0.003);
+  // Refined: the issue's targets, |mean| <= 0.003 and max <= 0.1 deg from 60 s, over the whole
+  // flight and in every part of it (measured: mean +0.00008, max 0.057 deg, in the east
+  // manoeuvre: the 4 s velocity difference errs by ~0.01 m/s², 0.06 deg of expected lift).
+  EXPECT_LT(std::fabs(r[0].mean_deg), 0.003);
+  EXPECT_LT(r[0].max_abs_deg, 0.1);
+  for (int i = 1; i <= 6; ++i) {
+    EXPECT_LT(std::fabs(r[i].mean_deg), 0.01) << windows[i].what;
+    EXPECT_LT(r[i].max_abs_deg, 0.1) << windows[i].what;
+  }
+  EXPECT_LT(r[6].max_abs_deg, 0.01);  // back to straight-flight accuracy
+  // Inside the manoeuvre the roll is measured, not coasting: none while the acceleration is still
+  // changing in the 4 s window (onset at 90 s), then 4 per revolution.
+  auto accepted_between = [&](double t0, double t1) {
+    return std::count_if(refined_flight.fixes.begin(), refined_flight.fixes.end(),
+                         [&](const auto& f) { return f.second && f.first > t0 && f.first < t1; });
+  };
+  std::printf("refined corrections accepted: 90-93 s %td, 95-110 s %td\n", accepted_between(90, 93),
+              accepted_between(95, 110));
+  EXPECT_EQ(accepted_between(90, 93), 0);
+  EXPECT_GT(accepted_between(95, 110), 40);
   // The seed assumes the lift up: in the steady part of each manoeuvre (2 s in) it errs by the
   // tilt, -17 deg east, +17 deg west (its own phase-locked offset at 360 deg/s: up to 1.8 deg).
   const Span seed_east = roll_error(seed, 93, 110), seed_west = roll_error(seed, 133, 150);

@@ -198,6 +198,32 @@ TEST(RollCorrector, TiltedLift) {
   EXPECT_NEAR(seed.mean_err_rad, -tilt, 0.1 * kDeg);
 }
 
+// While the caller flags its expected lift unsettled (a manoeuvre's acceleration still changing
+// inside KinematicAccelerationEstimate's window) no fit window touching those cycles is
+// measured; outside them the tilted lift is corrected as before.
+TEST(RollCorrector, AnUnsettledExpectedLiftIsNotMeasured) {
+  SpinningBody b;
+  test::constant_spin(b, -1.0, 360 * kDeg);
+  const double tilt = 20 * kDeg;
+  b.f_n_mps2 = [=](double) { return Eigen::Vector3d(0.0, kG * std::sin(tilt), -kG * std::cos(tilt)); };
+  ClosedLoopOptions o = seed_like(20);
+  o.lift_settled = [](double t) { return t < 8.0 || t > 12.0; };
+  const ClosedLoopStats refined = test::run_closed_loop(b, config(RollCorrectionMethod::refined), o);
+  int accepted_inside = 0, accepted_after = 0;
+  for (const RollCorrectionRecord& r : refined.records) {
+    const double t = 1e-6 * static_cast<double>(r.t_extremum_us);
+    if (r.accepted && t > 8.0 && t < 12.0) ++accepted_inside;
+    if (r.accepted && t > 13.0) ++accepted_after;
+  }
+  std::printf("unsettled 8-12 s: %d lift_unsteady, %d accepted inside, %d after; max %.5f deg\n",
+              count(refined, RollRejectReason::lift_unsteady), accepted_inside, accepted_after,
+              refined.max_abs_err_rad / kDeg);
+  EXPECT_EQ(accepted_inside, 0);
+  EXPECT_GE(count(refined, RollRejectReason::lift_unsteady), 16);  // 4 per revolution over 4 s
+  EXPECT_GT(accepted_after, 20);
+  EXPECT_LT(refined.max_abs_err_rad, 0.01 * kDeg);
+}
+
 // Spin-up from 100 to 1800 deg/s in 20 s, 5 s at 1800, slow-down to 100 in 20 s, through the
 // IMU triad at O (no centripetal load: an ADXL355 at 0.4 m saturates above 800 deg/s) with the
 // triad's 700 ug per 10 ms.

@@ -87,6 +87,7 @@ struct ClosedLoopOptions {
   double noise_mps2 = 0;          // white noise per 10 ms sample on each lateral channel
   std::uint64_t seed = 1;
   bool nav_knows_lift = true;     // f_expected = the true f_n; else (0, 0, -g)
+  std::function<bool(double)> lift_settled = nullptr;  // RollInputs::expected_lift_settled at t; none: always
   // Called each cycle with the time and ε after the correction (for test-specific checks).
   std::function<void(double, double, const RollCorrectionResult&)> observe = nullptr;
 };
@@ -116,6 +117,7 @@ inline ClosedLoopStats run_closed_loop(const SpinningBody& body, const RollCorre
     in.spin_rate_radps = rate_factor * body.rate_radps(t1);
     in.q_nb = rotated_about_body_x(body.q_nb(t1), eps);
     in.f_expected_n_mps2 = o.nav_knows_lift ? body.f_n_mps2(t1) : Eigen::Vector3d(0.0, 0.0, -kG);
+    in.expected_lift_settled = o.lift_settled ? o.lift_settled(t1) : true;
     const RollCorrectionResult r = corr.update(in);
     if (r.apply) eps += r.delta_roll_rad;
     eps = wrap_pi(eps);

@@ -20,13 +20,14 @@ nav::ImuIncrement AutonomousRollCorrection::condition(const nav::ImuIncrement& i
 }
 
 void AutonomousRollCorrection::correct(const sensing::CycleSample& s, const Eigen::Vector3d& v_lift_ned_mps,
-                                       const Eigen::Vector3d& a_lift_ned_mps2, nav::NavState& state) {
+                                       const roll::LiftAcceleration& a_lift, nav::NavState& state) {
   if (corrector_.config().method == roll::RollCorrectionMethod::off) return;
   roll::RollInputs in;
   roll::set_lateral_from_sample(s, corrector_.config().source, in);
   in.spin_rate_radps = spin_rate_radps_;
   in.q_nb = state.q_nb;
-  in.f_expected_n_mps2 = roll::expected_specific_force_n(state.lat_rad, state.h_m, v_lift_ned_mps, a_lift_ned_mps2);
+  in.f_expected_n_mps2 = roll::expected_specific_force_n(state.lat_rad, state.h_m, v_lift_ned_mps, a_lift.a_n_mps2);
+  in.expected_lift_settled = a_lift.settled;
   result_ = corrector_.update(in);
   if (result_.apply) state.q_nb = roll::rotated_about_body_x(state.q_nb, result_.delta_roll_rad);
   scale_ = result_.scale;

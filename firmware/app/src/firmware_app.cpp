@@ -189,7 +189,7 @@ void FirmwareApp::nav_autonomous() {
   // 3 m/s^2 turn tilts the lift 17 deg); the channel's own position and velocity take no fix.
   const bool gnss = gnss_valid();
   lift_acceleration_.update(sample_.t_us, corrected_.state().v_ned_mps, gnss);
-  roll_.correct(sample_, gnss ? corrected_.state().v_ned_mps : s.v_ned_mps, lift_acceleration_.a_n_mps2(s.q_nb), s);
+  roll_.correct(sample_, gnss ? corrected_.state().v_ned_mps : s.v_ned_mps, lift_acceleration_.estimate(s.q_nb), s);
   autonomous_mode_ = rate_.source == abins::RateSource::abins ? ChannelMode::abins : ChannelMode::gyro;
 }
 

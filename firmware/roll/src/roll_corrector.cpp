@@ -118,6 +118,7 @@ RollCorrectionResult RollCorrector::update(const RollInputs& in) {
   e.dt_us = in.dt_us;
   e.spin_rate_radps = in.spin_rate_radps;
   e.expected_lift_mps2 = expected_lift;
+  e.expected_lift_settled = in.expected_lift_settled;
   const double raw = wrap_pi(lift_phase_rad(f_b) - applied_rad_);
   if (!contiguous) {
     e.phase_rad = raw;
@@ -244,6 +245,12 @@ void RollCorrector::seed_reset(LateralAxis axis, const ExtremumEvent& ev, CycleC
   add_record(r, c);
 }
 
+bool RollCorrector::lift_settled_over(std::int64_t center, int half_window) const {
+  for (std::int64_t i = center - half_window; i <= center + half_window; ++i)
+    if (!history_.at(i).expected_lift_settled) return false;
+  return true;
+}
+
 void RollCorrector::refined_measurement(LateralAxis axis, const Pending& p, CycleContext& c) {
   const ExtremumEvent& ev = p.event;
   RollCorrectionRecord r;
@@ -279,7 +286,8 @@ void RollCorrector::refined_measurement(LateralAxis axis, const Pending& p, Cycl
       r.reason = RollRejectReason::no_lift;
     if (r.reason == RollRejectReason::none && centre.expected_lift_mps2 < cfg_.min_expected_lift_mps2)
       r.reason = RollRejectReason::no_expected_lift;
-    if (r.reason == RollRejectReason::none && fit.lift_variation > cfg_.max_lift_variation)
+    if (r.reason == RollRejectReason::none &&
+        (fit.lift_variation > cfg_.max_lift_variation || !lift_settled_over(q.center, q.half_window)))
       r.reason = RollRejectReason::lift_unsteady;
     if (r.reason == RollRejectReason::none &&
         std::fabs(fit.amplitude_mps2 / centre.expected_lift_mps2 - 1.0) > cfg_.max_lift_mismatch)

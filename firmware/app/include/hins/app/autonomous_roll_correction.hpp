@@ -4,7 +4,7 @@
 // gains two calls per cycle.
 //
 //   autonomous_.update(roll_.condition(increment));          // before the step
-//   roll_.correct(sample, v_lift_ned_mps, a_lift_ned_mps2, autonomous_.mutable_state());  // after it
+//   roll_.correct(sample, v_lift_ned_mps, a_lift, autonomous_.mutable_state());  // after it
 //
 // condition() takes the estimated roll-rate scale error out of the x increment when the config
 // asks for increment feedback, and keeps the spin rate the channel integrates (the hybrid
@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "hins/nav/nav_state.hpp"
+#include "hins/roll/kinematic_acceleration_estimate.hpp"
 #include "hins/roll/roll_corrector.hpp"
 #include "hins/sensing/cycle_sample.hpp"
 
@@ -26,11 +27,11 @@ class AutonomousRollCorrection {
   void reset();
 
   nav::ImuIncrement condition(const nav::ImuIncrement& inc);
-  // v_lift_ned_mps and a_lift_ned_mps2: the velocity and kinematic acceleration the expected lift
-  // is formed with (expected_specific_force_n: eq. (1) with the Coriolis and transport terms); the
-  // channel's own velocity and 0 until a corrected channel provides better ones.
+  // v_lift_ned_mps and a_lift: the velocity and kinematic acceleration the expected lift is formed
+  // with (expected_specific_force_n: eq. (1) with the Coriolis and transport terms); the channel's
+  // own velocity and 0 until a corrected channel provides better ones.
   void correct(const sensing::CycleSample& s, const Eigen::Vector3d& v_lift_ned_mps,
-               const Eigen::Vector3d& a_lift_ned_mps2, nav::NavState& state);
+               const roll::LiftAcceleration& a_lift, nav::NavState& state);
 
   // This cycle's result (records for roll_corrections.csv); cleared by condition().
   const roll::RollCorrectionResult& result() const { return result_; }

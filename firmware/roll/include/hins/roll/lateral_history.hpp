@@ -23,6 +23,7 @@ struct HistoryEntry {
   std::array<bool, 2> usable{};      // valid and not saturated
   double spin_rate_radps = 0;
   double expected_lift_mps2 = 0;     // |f_⊥| the navigation solution expects
+  bool expected_lift_settled = true; // RollInputs::expected_lift_settled
 };
 
 class LateralHistory {

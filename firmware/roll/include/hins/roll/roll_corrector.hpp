@@ -39,6 +39,9 @@ struct RollInputs {
   Eigen::Quaterniond q_nb = Eigen::Quaterniond::Identity();  // the channel's attitude at t_us
   // The specific force the navigation solution expects, NED (expected_specific_force_n); refined only.
   Eigen::Vector3d f_expected_n_mps2 = Eigen::Vector3d::Zero();
+  // false while the kinematic acceleration in it is still changing (its estimate lags, e.g.
+  // KinematicAccelerationEstimate): no fit window holding such a cycle is measured (lift_unsteady).
+  bool expected_lift_settled = true;
 };
 
 // Sets t_us, dt_us, f_y and f_z from the cycle sample (LateralSource has the channels). Valid
@@ -111,6 +114,7 @@ class RollCorrector {
   void on_extremum(LateralAxis axis, const ExtremumEvent& ev, CycleContext& c);
   void seed_reset(LateralAxis axis, const ExtremumEvent& ev, CycleContext& c);
   void refined_measurement(LateralAxis axis, const Pending& p, CycleContext& c);
+  bool lift_settled_over(std::int64_t center, int half_window) const;
   RollRejectReason spin_gate(double spin_rate_radps) const;
   bool axis_enabled(LateralAxis axis) const;
   void add_record(const RollCorrectionRecord& r, CycleContext& c);

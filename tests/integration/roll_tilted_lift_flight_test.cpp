@@ -135,7 +135,7 @@ TEST(RollTiltedLiftFlight, RefinedKeepsTheRollThroughTheManoeuvreSeedErrsByTheTi
                 r[i].mean_deg, r[i].max_abs_deg, s[i].mean_deg, s[i].max_abs_deg);
   }
   // Refined: the targets, |mean| <= 0.003 and max <= 0.1 deg from 60 s, over the whole
-  // flight and in every part of it (measured: mean +0.00008, max 0.057 deg, in the east
+  // flight and in every part of it (measured: mean +0.00007, max 0.057 deg, in the east
   // manoeuvre: the 4 s velocity difference errs by ~0.01 m/s², 0.06 deg of expected lift).
   EXPECT_LT(std::fabs(r[0].mean_deg), 0.003);
   EXPECT_LT(r[0].max_abs_deg, 0.1);

@@ -179,15 +179,20 @@ TEST(RollCorrector, NoLiftNoCorrectionsAndNoWrongRoll) {
   }
 }
 
-// A turn: the specific force tilted by 20 deg about the flight direction. The refined method
-// takes the tilt from the solution's expected specific force; the seed assumes the lift is up
-// and is off by the tilt.
-TEST(RollCorrector, TiltedLift) {
+// A turn: the specific force tilted east by `tilt` about the flight direction, spinning at 360 deg/s.
+SpinningBody lift_tilted_by(double tilt) {
   SpinningBody b;
   test::constant_spin(b, -1.0, 360 * kDeg);
-  const double tilt = 20 * kDeg;
   b.f_n_mps2 = [=](double) { return Eigen::Vector3d(0.0, kG * std::sin(tilt), -kG * std::cos(tilt)); };
-  ClosedLoopOptions o = seed_like(20);
+  return b;
+}
+
+// The refined method takes a 20 deg tilt from the solution's expected specific force; the seed
+// assumes the lift is up and is off by the tilt.
+TEST(RollCorrector, TiltedLift) {
+  const double tilt = 20 * kDeg;
+  const SpinningBody b = lift_tilted_by(tilt);
+  const ClosedLoopOptions o = seed_like(20);
   const ClosedLoopStats refined = test::run_closed_loop(b, config(RollCorrectionMethod::refined), o);
   const ClosedLoopStats seed = test::run_closed_loop(b, config(RollCorrectionMethod::seed), o);
   std::printf("lift tilted 20 deg: refined mean %.5f max %.5f deg, seed mean %.3f deg\n", refined.mean_err_rad / kDeg,
@@ -202,10 +207,7 @@ TEST(RollCorrector, TiltedLift) {
 // inside KinematicAccelerationEstimate's window) no fit window touching those cycles is
 // measured; outside them the tilted lift is corrected as before.
 TEST(RollCorrector, AnUnsettledExpectedLiftIsNotMeasured) {
-  SpinningBody b;
-  test::constant_spin(b, -1.0, 360 * kDeg);
-  const double tilt = 20 * kDeg;
-  b.f_n_mps2 = [=](double) { return Eigen::Vector3d(0.0, kG * std::sin(tilt), -kG * std::cos(tilt)); };
+  const SpinningBody b = lift_tilted_by(20 * kDeg);
   ClosedLoopOptions o = seed_like(20);
   o.lift_settled = [](double t) { return t < 8.0 || t > 12.0; };
   const ClosedLoopStats refined = test::run_closed_loop(b, config(RollCorrectionMethod::refined), o);

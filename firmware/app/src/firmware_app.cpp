@@ -185,7 +185,7 @@ void FirmwareApp::nav_autonomous() {
   alt_loop_.correct(s, sample_.t_us, autonomous_increment_.dt_s);
   // The roll measurement's expected lift carries the Coriolis tilt 2 Omega x v (0.26 deg at
   // 400 m/s), so its velocity's error tilts it: -0.00065 deg per m/s north. While GNSS is valid
-  // the corrected velocity gives it, and its change over 2 s the manoeuvre's acceleration (a
+  // the corrected velocity gives it, and its change over 4 s the manoeuvre's acceleration (a
   // 3 m/s^2 turn tilts the lift 17 deg); the channel's own position and velocity take no fix.
   const bool gnss = gnss_valid();
   lift_acceleration_.update(sample_.t_us, corrected_.state().v_ned_mps, gnss);

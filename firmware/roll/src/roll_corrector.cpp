@@ -245,8 +245,9 @@ void RollCorrector::seed_reset(LateralAxis axis, const ExtremumEvent& ev, CycleC
   add_record(r, c);
 }
 
+// The fit reads one cycle before its window too (the expected lift at the first sample's midpoint).
 bool RollCorrector::lift_settled_over(std::int64_t center, int half_window) const {
-  for (std::int64_t i = center - half_window; i <= center + half_window; ++i)
+  for (std::int64_t i = center - half_window - 1; i <= center + half_window; ++i)
     if (!history_.at(i).expected_lift_settled) return false;
   return true;
 }

@@ -21,9 +21,9 @@ struct HistoryEntry {
   double phase_rad = 0;              // raw lift phase at t_us, unwrapped
   std::array<double, 2> f_mps2{};    // lateral specific force, interval averages (LateralAxis order)
   std::array<bool, 2> usable{};      // valid and not saturated
+  bool expected_lift_settled = true; // RollInputs::expected_lift_settled (in usable's padding)
   double spin_rate_radps = 0;
   double expected_lift_mps2 = 0;     // |f_⊥| the navigation solution expects
-  bool expected_lift_settled = true; // RollInputs::expected_lift_settled
 };
 
 class LateralHistory {

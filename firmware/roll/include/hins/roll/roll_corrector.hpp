@@ -56,7 +56,8 @@ enum class RollRejectReason : std::uint8_t {
   spin_rate_high,
   no_lift,            // modulation below min_modulation_mps2 (or unknown: the first extremum)
   modulation_unsteady,  // seed: the half-swing changed by more than max_modulation_change
-  lift_unsteady,      // refined: the expected lift varies over the window beyond max_lift_variation
+  lift_unsteady,      // refined: the expected lift varies over the window beyond max_lift_variation,
+                      // or the caller flagged it unsettled there (RollInputs::expected_lift_settled)
   no_expected_lift,   // the navigation solution expects no lateral lift (refined)
   lift_mismatch,      // the fitted amplitude is not the lateral lift the solution expects (refined)
   saturated,          // a sample used is saturated or missing

@@ -13,3 +13,4 @@ add_test(NAME RollMonteCarloSeed.TwentyRunsBothMethods
                  --sim $<TARGET_FILE:hins-sim> --work ${CMAKE_CURRENT_BINARY_DIR}/roll_monte_carlo)
 set_tests_properties(RollMonteCarloSeed.TwentyRunsBothMethods PROPERTIES LABELS long TIMEOUT 3600)
 hins_add_test(integration_roll_saturated_channel_flight_test SOURCES roll_saturated_channel_flight_test.cpp LIBS hins_sim_cli TIMEOUT 300)
+hins_add_test(integration_roll_tilted_lift_flight_test SOURCES roll_tilted_lift_flight_test.cpp LIBS hins_sim_cli TIMEOUT 300)

@@ -1,8 +1,8 @@
 // Robustness of the autonomous channel's roll correction over whole (shortened) simulated flights
 // through hins-sim: the seed scenario with its sensors and errors, the firmware's own
-// RollCorrector behind the hybrid switch, both methods. (Tilted lift, a free fall and one
-// saturated channel are pinned at library level in tests/roll: the trajectory spec has no
-// coordinated turn nor a ballistic segment, and the saturation bit covers the whole block.)
+// RollCorrector behind the hybrid switch, both methods. A tilted lift and one saturated channel
+// have their own flights (roll_tilted_lift_flight_test, roll_saturated_channel_flight_test); a
+// free fall is pinned at library level in tests/roll (the trajectory spec has no ballistic segment).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -163,6 +163,13 @@ void FirmwareApp::update_modes() {
   modes_.update(in);
 }
 
+namespace {
+// The autonomous channel navigates on the roll-axis rate the hybrid switch chose.
+ChannelMode navigating_on(abins::RateSource source) {
+  return source == abins::RateSource::abins ? ChannelMode::abins : ChannelMode::gyro;
+}
+}  // namespace
+
 void FirmwareApp::nav_autonomous() {
   if (!have_sample_ || !is_navigating(autonomous_mode_)) return;
   // The seed's hand-over (SEED-METHOD.md chapter 4): on the ground the autonomous channel is the
@@ -174,7 +181,7 @@ void FirmwareApp::nav_autonomous() {
   if (!handed_over_ && corrected_.running()) {
     if (!modes_.launched() && !modes_.launch_pending()) {
       autonomous_.mutable_state() = corrected_.state();
-      autonomous_mode_ = rate_.source == abins::RateSource::abins ? ChannelMode::abins : ChannelMode::gyro;
+      autonomous_mode_ = navigating_on(rate_.source);
       return;
     }
   }
@@ -185,9 +192,12 @@ void FirmwareApp::nav_autonomous() {
   alt_loop_.correct(s, sample_.t_us, autonomous_increment_.dt_s);
   // The roll measurement's expected lift carries the Coriolis tilt 2 Omega x v (0.26 deg at
   // 400 m/s), so its velocity's error tilts it: -0.00065 deg per m/s north. While GNSS is valid
-  // the corrected velocity gives it; the channel's own position and velocity still take no fix.
-  roll_.correct(sample_, gnss_valid() ? corrected_.state().v_ned_mps : s.v_ned_mps, s);
-  autonomous_mode_ = rate_.source == abins::RateSource::abins ? ChannelMode::abins : ChannelMode::gyro;
+  // the corrected velocity gives it, and its change over 4 s the manoeuvre's acceleration (a
+  // 3 m/s^2 turn tilts the lift 17 deg); the channel's own position and velocity take no fix.
+  const bool gnss = gnss_valid();
+  lift_acceleration_.update(sample_.t_us, corrected_.state().v_ned_mps, gnss);
+  roll_.correct(sample_, gnss ? corrected_.state().v_ned_mps : s.v_ned_mps, lift_acceleration_.estimate(s.q_nb), s);
+  autonomous_mode_ = navigating_on(rate_.source);
 }
 
 bool FirmwareApp::gnss_valid() const {

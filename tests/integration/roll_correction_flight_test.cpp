@@ -1,8 +1,8 @@
 // Robustness of the autonomous channel's roll correction over whole (shortened) simulated flights
 // through hins-sim: the seed scenario with its sensors and errors, the firmware's own
-// RollCorrector behind the hybrid switch, both methods. A tilted lift and one saturated channel
-// have their own flights (roll_tilted_lift_flight_test, roll_saturated_channel_flight_test); a
-// free fall is pinned at library level in tests/roll (the trajectory spec has no ballistic segment).
+// RollCorrector behind the hybrid switch, both methods: noise, a spin-rate sweep, the lateral
+// lift gone (the axis pitched up, and a zero-g segment). A tilted lift and one saturated channel
+// have their own flights (roll_tilted_lift_flight_test, roll_saturated_channel_flight_test).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -166,6 +166,38 @@ TEST(RollCorrectionFlight, NoLateralLiftNoCorrectionsAndNoWrongRoll) {
     EXPECT_EQ(in_low_lift, 0) << method;
     if (std::string(method) == "refined") EXPECT_LT(r.max_abs_deg, 0.1);
     else EXPECT_LT(r.max_abs_deg, 4.0);
+  }
+}
+
+TEST(RollCorrectionFlight, ZeroGSegmentNoCorrectionsAndNoWrongRoll) {
+  // 3 s of free fall (accel_ned_mps2 = g down: the specific force is what is left of gravity's
+  // model and the Coriolis term, < 0.1 m/s²) and a 3 s pull-out at 2 g back to level flight.
+  // Nothing may be corrected without lift, and the roll must be right once the lift is back.
+  const std::string segs =
+      kLaunch + cruise("cruise", 40) +
+      "[[segment]]\nname = \"free fall\"\nduration_s = 3.0\naccel_ned_mps2 = [0.0, 0.0, 9.81]\n"
+      "[[segment]]\nname = \"pull-out\"\nduration_s = 3.0\naccel_ned_mps2 = [0.0, 0.0, -9.81]\n" +
+      cruise("level", 44);
+  const fs::path sc = seed_with_segments("zero_g", segs);
+  for (const char* method : {"refined", "seed"}) {
+    const FlightRoll r =
+        fly(sc.string(), std::string("zero_g_") + method, {std::string("roll_correction.method=") + method}, 60);
+    int in_free_fall = 0, after = 0;
+    for (const auto& rec : r.records) {
+      const double t = std::stod(rec.at(0));
+      if (t > 70.0 && t < 73.0 && rec.at(7) == "1") ++in_free_fall;
+      if (t > 90.0 && rec.at(7) == "1") ++after;
+    }
+    std::cout << method << ": " << in_free_fall << " corrections accepted in the free fall, " << after
+              << " after 90 s\n";
+    EXPECT_EQ(in_free_fall, 0) << method;
+    EXPECT_GT(after, 100) << method;  // 30 s at 4 per revolution of 1 s: 120 (measured 118, 119)
+    if (std::string(method) == "refined") {
+      EXPECT_LT(std::fabs(r.mean_deg), 0.003);
+      EXPECT_LT(r.max_abs_deg, 0.1);
+    } else {
+      EXPECT_LT(r.max_abs_deg, 4.0);
+    }
   }
 }
 

@@ -9,40 +9,20 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "flight_csv.hpp"
+#include "seed_flight_scenario.hpp"
 #include "hins/sim/commands.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// host_sim/scenarios/seed.toml with its motion replaced by `segments` (TOML [[segment]] tables).
-fs::path seed_with_segments(const std::string& name, const std::string& segments) {
-  std::string s = slurp(fs::path(HINS_SOURCE_DIR) / "host_sim/scenarios/seed.toml");
-  const auto begin = s.find("[[segment]]"), end = s.find("[sensors]");
-  EXPECT_NE(begin, std::string::npos);
-  EXPECT_NE(end, std::string::npos);
-  s.replace(begin, end - begin, segments);
-  const fs::path dir = fs::path(::testing::TempDir()) / ("hins_roll_flight_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "scenario.toml") << s;
-  return dir / "scenario.toml";
-}
-
+using hins::test::seed_with_segments;
 using hins::test::csv_rows;
 
 struct FlightRoll {

@@ -11,13 +11,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "flight_csv.hpp"
 #include "hins/sim/commands.hpp"
 #include "hins/sim/csv.hpp"
+#include "hins/sim/run_logs.hpp"
+#include "seed_flight_scenario.hpp"
 
 namespace fs = std::filesystem;
 
@@ -69,33 +70,15 @@ struct TiltedFlight {
 
 // seed.toml flown with kSegments.
 TiltedFlight fly_tilted(const std::string& method) {
-  std::ifstream seed(fs::path(HINS_SOURCE_DIR) / "host_sim/scenarios/seed.toml");
-  std::stringstream text;
-  text << seed.rdbuf();
-  std::string s = text.str();
-  const auto begin = s.find("[[segment]]"), end = s.find("[sensors]");
-  EXPECT_TRUE(begin != std::string::npos && end != std::string::npos);
-  s.replace(begin, end - begin, kSegments);
-  const fs::path dir = fs::path(::testing::TempDir()) / ("hins_roll_tilted_lift_" + method);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "scenario.toml") << s;
-  hins::sim::RunArgs a{(dir / "scenario.toml").string(), (dir / "out").string(),
-                       {"roll_correction.method=" + method}, std::nullopt, false};
+  const fs::path scenario = hins::test::seed_with_segments("tilted_lift_" + method, kSegments);
+  const fs::path out = scenario.parent_path() / "out";
+  hins::sim::RunArgs a{scenario.string(), out.string(), {"roll_correction.method=" + method}, std::nullopt, false};
   EXPECT_EQ(hins::sim::command_run(a), 0);
   TiltedFlight f;
-  f.errors = hins::sim::read_csv(dir / "out/errors_autonomous.csv",
-                                 {"t", "dn_m", "de_m", "dd_m", "dvn_mps", "dve_mps", "dvd_mps", "droll_deg",
-                                  "dpitch_deg", "dyaw_deg"});
-  std::ifstream records(dir / "out/roll_corrections.csv");
-  std::string line;
-  std::getline(records, line);  // t_extremum,t_applied,channel,kind,roll_before_deg,roll_after_deg,innovation_deg,accepted,...
-  while (std::getline(records, line)) {
-    std::stringstream ss(line);
-    std::string field[8];
-    for (std::string& x : field) std::getline(ss, x, ',');
-    f.fixes.emplace_back(std::stod(field[0]), field[7] == "1");
-  }
+  f.errors = hins::sim::read_csv(out / "errors_autonomous.csv", hins::sim::error_columns());
+  // roll_corrections.csv: t_extremum,t_applied,channel,kind,roll_before_deg,roll_after_deg,innovation_deg,accepted,...
+  for (const auto& row : hins::test::csv_rows(out / "roll_corrections.csv"))
+    f.fixes.emplace_back(std::stod(row.at(0)), row.at(7) == "1");
   return f;
 }
 

@@ -154,5 +154,37 @@ TEST(AppCommands, SetModeIsRefusedAsUnsupported) {
   b.expect_navigation_from(1000);  // the alignment was not touched
 }
 
+// A channel that clipped in one sample shows in HINS_SATURATION for the frame's 10 cycles, and is
+// counted once.
+TEST(AppTelemetry, SaturatedChannelsReachHinsSaturation) {
+  Bench b;
+  std::vector<UnpackedFrame> frames;
+  auto collect = [&](int last_cycle) {
+    while (b.cycle < last_cycle) {
+      b.run_to(b.cycle + 1);
+      for (std::size_t i = 0; i < b.bus.sent_count; ++i)
+        if (b.bus.sent[i].id == message_spec(MessageId::saturation).can_id) frames.push_back(unpack_frame(b.bus.sent[i]));
+    }
+  };
+  collect(100);
+  b.source.saturated = sensing::saturated_channel(2);  // a3, in cycle 101 only
+  b.source.health = sensing::kRedundantSaturated;
+  collect(101);
+  b.source.saturated = 0;
+  b.source.health = 0;
+  collect(140);
+  ASSERT_EQ(frames.size(), 14u);  // every 10 cycles
+  int showing = 0;
+  for (const UnpackedFrame& f : frames) {
+    if (f.values[0] != 0) {
+      EXPECT_EQ(f.values[0], 1u << 2);
+      ++showing;
+    }
+  }
+  EXPECT_EQ(showing, 1);  // the one frame whose 10 cycles hold cycle 101
+  EXPECT_EQ(frames.back().values[1], 1);
+  EXPECT_EQ(b.app.inputs().saturated_samples, 1u);
+}
+
 }  // namespace
 }  // namespace hins::telemetry

@@ -18,10 +18,10 @@ TEST(TelemetryBusLoad, WorstCaseFrameBitsIncludeEveryPossibleStuffBit) {
 
 TEST(TelemetryBusLoad, TheDefaultScheduleStaysWithinFortyPercentOfTheBus) {
   const BusLoad load = bus_load(default_schedule());
-  // 7 frames every cycle, 15 every 10, 3 every 100, and one ACK per cycle at most.
-  EXPECT_DOUBLE_EQ(load.frames_per_s, 700.0 + 150.0 + 3.0 + 100.0);
-  EXPECT_DOUBLE_EQ(load.bits_per_s, 953.0 * 135.0);
-  EXPECT_NEAR(load.fraction, 0.25731, 1e-12);
+  // 7 frames every cycle, 16 every 10, 3 every 100, and one ACK per cycle at most.
+  EXPECT_DOUBLE_EQ(load.frames_per_s, 700.0 + 160.0 + 3.0 + 100.0);
+  EXPECT_DOUBLE_EQ(load.bits_per_s, 963.0 * 135.0);
+  EXPECT_NEAR(load.fraction, 0.26001, 1e-12);
   EXPECT_LE(load.fraction, kBusLoadBudget);
   EXPECT_EQ(max_frames_per_cycle(default_schedule()), 10u);
 }

@@ -77,6 +77,8 @@ Expect expected(MessageId id, const TelemetryInput& in, const LinkStatus& link) 
     case MessageId::faults:
       return {{"missing_samples", num(in.missing_samples % 65536)}, {"unhealthy_samples", num(in.unhealthy_samples % 65536)},
               {"tlm_dropped", num(link.dropped % 65536)}};
+    case MessageId::saturation:
+      return {{"saturated", num(in.saturated_recent)}, {"saturated_samples", num(in.saturated_samples % 65536)}};
     case MessageId::heartbeat:
       return {{"uptime", num(in.uptime_us / 1000000)}, {"version_major", num(in.identity.version_major)},
               {"version_minor", num(in.identity.version_minor)}, {"version_patch", num(in.identity.version_patch)}};
@@ -126,6 +128,8 @@ std::vector<TelemetryInput> inputs() {
   sw.roll_state = RollCorrectionState::lost;
   sw.tov_us = (std::int64_t{1} << 40) - 1;
   sw.sample_health = 0xFFFFFFFFu;
+  sw.saturated_recent = 0xFFFFFFFFu;
+  sw.saturated_samples = 65537;
   sw.scheduler = {10000, 20400, 9999, 1023, 1025, 4000000000ull};
   v.push_back(sw);
   TelemetryInput east = testing::sample_input(61);

@@ -124,6 +124,12 @@ TEST(TelemetryEncoders, StatusFramesCarryModesCountersLoadAndIdentity) {
   EXPECT_EQ(sched.values[2], 2);
   EXPECT_EQ(sched.values[3], 5);
   EXPECT_EQ(sched.values[4], 1030 % 1024);
+  TelemetryInput clipped = in;
+  clipped.saturated_recent = (1u << 1) | (1u << 16);  // sensing::saturated_channel(1) | saturated_gyro(0)
+  clipped.saturated_samples = 65538;
+  const UnpackedFrame saturation = roundtrip(MessageId::saturation, clipped, link);
+  EXPECT_EQ(saturation.values[0], (1u << 1) | (1u << 16));  // a2 and the x gyro
+  EXPECT_EQ(saturation.values[1], 2);                       // 65538 modulo 65536
   const UnpackedFrame beat = roundtrip(MessageId::heartbeat, in, link);
   EXPECT_EQ(beat.values[0], 1);  // 1.0525 s of uptime, whole seconds
   EXPECT_EQ(beat.values[1], 1);

@@ -25,6 +25,8 @@ inline TelemetryInput sample_input(std::uint32_t cycle) {
   in.sample_health = 0x00000104u;
   in.missing_samples = 70000 + cycle;
   in.unhealthy_samples = 3;
+  in.saturated_recent = (1u << 1) | (1u << 19);  // a2 and the IMU accelerometer x
+  in.saturated_samples = 2;
   in.scheduler = {10000, 1234, 4321, 2, 5, 1030};
   in.identity = {1, 4, 27, 0xA1B2C3D4u, 0x00C0FFEEu};
   for (std::size_t c = 0; c < kChannelCount; ++c) {

@@ -71,12 +71,15 @@ void FirmwareApp::task_telemetry(void* self) { static_cast<FirmwareApp*>(self)->
 
 void FirmwareApp::sense() {
   have_sample_ = ports_.samples.read(cycle_end_us_, sample_);
+  saturated_slot_ = (saturated_slot_ + 1) % saturated_recent_.size();
+  saturated_recent_[saturated_slot_] = have_sample_ ? sensing::saturated_channels(sample_) : 0;
   if (!have_sample_) {
     ++inputs_.missing_samples;
     return;
   }
   ++inputs_.samples;
   if (sample_.health != 0) ++inputs_.unhealthy_samples;
+  if (saturated_recent_[saturated_slot_] != 0) ++inputs_.saturated_samples;
   // The seam carries interval averages over (t - dt, t]; increments are average * dt exactly,
   // which is what an integrating IMU delivers (HIGH-SPIN-NOTES item 1).
   const double dt_s = static_cast<double>(sample_.dt_us) * 1e-6;
@@ -337,6 +340,9 @@ void FirmwareApp::telemetry() {
   in.sample_health = output_.sample_health;
   in.missing_samples = inputs_.missing_samples;
   in.unhealthy_samples = inputs_.unhealthy_samples;
+  in.saturated_recent = 0;
+  for (std::uint32_t m : saturated_recent_) in.saturated_recent |= m;
+  in.saturated_samples = inputs_.saturated_samples;
   in.scheduler.cycle_us = cfg_.cycle_us;
   in.scheduler.last_cycle_us = cs.last_cycle_us;
   in.scheduler.max_cycle_us = cs.max_cycle_us;

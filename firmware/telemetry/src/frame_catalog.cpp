@@ -115,6 +115,12 @@ constexpr SignalSpec kFaults[] = {
     count("unhealthy_samples", 16, 16, "cycles whose sample had health bits set, modulo 65536"),
     count("tlm_dropped", 32, 16, "telemetry frames the CAN bus refused, modulo 65536"),
 };
+constexpr SignalSpec kSaturation[] = {
+    count("saturated", 0, 32,
+          "channels at full scale in any sample of the last 10 cycles: bits 0-8 redundant a1..a9, 16-18 gyro "
+          "x/y/z, 19-21 IMU accelerometer x/y/z (body axes); 0 = none"),
+    count("saturated_samples", 32, 16, "cycles whose sample had a channel at full scale, modulo 65536"),
+};
 constexpr SignalSpec kHeartbeat[] = {
     {"uptime", 0, 24, false, 1, 0, "s", "time since power-up"},
     count("version_major", 24, 8, "firmware version"),
@@ -156,6 +162,8 @@ constexpr MessageSpec kCatalog[kMessageCount] = {
     {M::health, "HINS_HEALTH", 0x111, D::tx, 10, 5, true, kHealth, "sensor sample health, CAN controller state"},
     {M::sched, "HINS_SCHED", 0x112, D::tx, 10, 5, true, kSched, "scheduler load and overruns"},
     {M::faults, "HINS_FAULTS", 0x113, D::tx, 100, 1, true, kFaults, "fault counters"},
+    {M::saturation, "HINS_SATURATION", 0x114, D::tx, 10, 5, true, kSaturation,
+     "which sensor channels clipped: the per-channel word behind sample_health's saturation bits"},
     {M::att_aut, "HINS_ATT_AUT", 0x121, D::tx, 10, 1, true, kAttitude, "autonomous channel: attitude"},
     {M::rate_aut, "HINS_RATE_AUT", 0x122, D::tx, 10, 2, true, kRate, "autonomous channel: body rates"},
     {M::vel_aut, "HINS_VEL_AUT", 0x123, D::tx, 10, 3, true, kVelocity, "autonomous channel: velocity NED"},

@@ -89,6 +89,9 @@ std::array<double, kMaxSignals> signal_values(MessageId id, const TelemetryInput
     case MessageId::faults:
       v = {modulo(in.missing_samples, 16), modulo(in.unhealthy_samples, 16), modulo(link.dropped, 16)};
       break;
+    case MessageId::saturation:
+      v = {static_cast<double>(in.saturated_recent), modulo(in.saturated_samples, 16)};
+      break;
     case MessageId::heartbeat:
       v = {static_cast<double>(std::max<std::int64_t>(in.uptime_us, 0) / 1000000), static_cast<double>(in.identity.version_major),
            static_cast<double>(in.identity.version_minor), static_cast<double>(in.identity.version_patch)};

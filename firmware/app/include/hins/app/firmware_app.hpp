@@ -41,6 +41,7 @@ struct InputCounters {
   std::uint32_t samples = 0;
   std::uint32_t missing_samples = 0;
   std::uint32_t unhealthy_samples = 0;
+  std::uint32_t saturated_samples = 0;  // with a channel at full scale (sensing::saturated_channels)
   std::uint32_t gnss_fixes = 0;
   std::uint32_t alt_samples = 0;
   std::uint32_t gnss_fixes_used = 0;     // accepted (or forced) by the corrected channel's filter
@@ -150,6 +151,9 @@ class FirmwareApp {
   std::size_t alt_count_ = 0;
 
   InputCounters inputs_;
+  // The saturated channels of the last 10 samples (HINS_SATURATION is sent every 10 cycles).
+  std::array<std::uint32_t, 10> saturated_recent_{};
+  std::size_t saturated_slot_ = 0;
   NavOutput output_;
 
   // Telemetry goes to the port's bus, or nowhere when the build has none.

@@ -21,12 +21,12 @@ namespace hins::telemetry {
 enum class MessageId : std::uint8_t {
   command, command_ack,
   nav, att_sel, rate_sel, vel_sel, lat_sel, lon_sel, alt_sel,
-  mode, health, sched, faults,
+  mode, health, sched, faults, saturation,
   att_aut, rate_aut, vel_aut, lat_aut, lon_aut, alt_aut,
   att_cor, rate_cor, vel_cor, lat_cor, lon_cor, alt_cor,
   heartbeat, checksums,
 };
-inline constexpr std::size_t kMessageCount = 27;
+inline constexpr std::size_t kMessageCount = 28;
 
 enum class Direction : std::uint8_t { tx, rx };  // as seen from hins
 

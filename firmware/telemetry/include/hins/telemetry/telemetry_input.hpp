@@ -100,6 +100,8 @@ struct TelemetryInput {
   std::uint32_t sample_health = 0;  // the cycle's sample health bits
   std::uint32_t missing_samples = 0;
   std::uint32_t unhealthy_samples = 0;
+  std::uint32_t saturated_recent = 0;   // sensing::saturated_channels OR-ed over the last 10 cycles
+  std::uint32_t saturated_samples = 0;  // cycles whose sample had a saturated channel
   SchedulerLoad scheduler;
   FirmwareIdentity identity;
 

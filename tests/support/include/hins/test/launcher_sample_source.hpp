@@ -1,7 +1,7 @@
 #pragma once
 // The app's tests on a level launcher (specific force straight up, at rest), with what a test
-// adds from a time on: a knock and a boost along body x, a spin about it, a health word on every
-// sample. Times are compared with each sample's midpoint, so a start on the 10 ms grid takes
+// adds from a time on: a knock and a boost along body x, a spin about it, health and saturation
+// words on every sample. Times are compared with each sample's midpoint, so a start on the 10 ms grid takes
 // effect with the sample that begins there.
 #include <cmath>
 #include <cstdint>
@@ -16,7 +16,8 @@ class LauncherSampleSource final : public sensing::CycleSampleSource {
   double knock_from_s = -1, knock_s = 0.05, knock_mps2 = 100.0;  // negative: none
   double boost_from_s = -1, boost_mps2 = 20.0;  // launch detected 0.2 s later with the default modes
   double spin_from_s = -1, spin_radps = 2 * M_PI;
-  std::uint32_t health = 0;  // sensing::SampleHealth bits
+  std::uint32_t health = 0;     // sensing::SampleHealth bits
+  std::uint32_t saturated = 0;  // CycleSample::saturated bits
 
   bool read(std::int64_t t_us, sensing::CycleSample& s) override {
     s = sensing::CycleSample{};
@@ -28,6 +29,7 @@ class LauncherSampleSource final : public sensing::CycleSampleSource {
     if (boost_from_s >= 0 && t_mid_s > boost_from_s) s.acc_mps2.x() = boost_mps2;
     if (spin_from_s >= 0 && t_mid_s > spin_from_s) s.gyro_radps.x() = spin_radps;
     s.health = health;
+    s.saturated = saturated;
     return true;
   }
 };

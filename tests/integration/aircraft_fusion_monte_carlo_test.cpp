@@ -22,7 +22,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <map>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -132,24 +131,27 @@ TEST(AircraftFusionMonteCarlo, NeesInsideItsBandAndPositionBelowTheReceiverSigma
   const char* first_env = std::getenv("HINS_MC_FIRST_SEED");
   const int first = first_env != nullptr ? std::atoi(first_env) : 1;
   ASSERT_GE(first, 1) << "HINS_MC_FIRST_SEED";
+  const std::vector<std::string>& fc = hins::sim::fusion_columns();
+  const auto col = [&fc](const char* name) {
+    return static_cast<std::size_t>(std::find(fc.begin(), fc.end(), name) - fc.begin());
+  };
+  const std::size_t c_t_rx = col("t_rx"), c_nis_pos = col("nis_pos"), c_nis_vel = col("nis_vel"),
+                    c_pos = col("nees_pos"), c_vel = col("nees_vel"), c_att = col("nees_att"),
+                    c_sn = col("pos_std_n_m"), c_se = col("pos_std_e_m"), c_sd = col("pos_std_d_m");
+  const std::size_t c_std[3] = {c_sn, c_se, c_sd};
   for (int seed = first; seed < first + kRuns; ++seed) {
     const fs::path dir = fs::path(::testing::TempDir()) / ("hins_aircraft_mc_" + std::to_string(seed));
     fs::remove_all(dir);
     hins::sim::RunArgs a{"aircraft-2h", dir.string(), {}, static_cast<std::uint64_t>(seed), false};
     ASSERT_EQ(hins::sim::command_run(a), 0);
-    const std::vector<std::string>& fc = hins::sim::fusion_columns();
-    const auto col = [&fc](const char* name) {
-      return static_cast<std::size_t>(std::find(fc.begin(), fc.end(), name) - fc.begin());
-    };
-    const std::size_t c_t_rx = col("t_rx"), c_nis_pos = col("nis_pos"), c_nis_vel = col("nis_vel"),
-                      c_pos = col("nees_pos"), c_vel = col("nees_vel"), c_att = col("nees_att"),
-                      c_sn = col("pos_std_n_m"), c_se = col("pos_std_e_m"), c_sd = col("pos_std_d_m");
     const hins::sim::CsvTable e = hins::sim::read_csv(dir / "errors_corrected.csv", hins::sim::error_columns());
-    std::map<std::int64_t, std::array<double, 3>> error_ned;  // by cycle
+    std::vector<std::array<double, 3>> error_ned;  // by 100 Hz cycle index
     double sum_cycles = 0;
     std::size_t n_cycles = 0;
     for (const auto& r : e.rows) {
-      error_ned[std::llround(r[0] * 100)] = {r[1], r[2], r[3]};
+      const auto cycle = static_cast<std::size_t>(std::llround(r[0] * 100));
+      if (error_ned.size() <= cycle) error_ned.resize(cycle + 1, {NAN, NAN, NAN});
+      error_ned[cycle] = {r[1], r[2], r[3]};
       if (r[0] >= 60.0) {
         sum_cycles += r[1] * r[1] + r[2] * r[2];
         ++n_cycles;
@@ -168,8 +170,8 @@ TEST(AircraftFusionMonteCarlo, NeesInsideItsBandAndPositionBelowTheReceiverSigma
       nis_pos += r[c_nis_pos];
       nis_vel += r[c_nis_vel];
       ++nis_n;
-      const std::array<double, 3>& d = error_ned.at(std::llround(r[c_t_rx] * 100));
-      const std::size_t c_std[3] = {c_sn, c_se, c_sd};
+      const std::array<double, 3>& d = error_ned.at(static_cast<std::size_t>(std::llround(r[c_t_rx] * 100)));
+      ASSERT_FALSE(std::isnan(d[0])) << "no error row at t_rx " << r[c_t_rx];
       for (int k = 0; k < 3; ++k) normalised_sq[k] += d[k] * d[k] / (r[c_std[k]] * r[c_std[k]]);
       ++normalised_n;
       if (r[c_t_rx] >= 60.0) {

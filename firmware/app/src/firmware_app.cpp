@@ -383,6 +383,7 @@ void FirmwareApp::execute(const telemetry::Command& command) {
       alt_loop_.reset(cfg_.altitude_aiding);
       modes_.reset(cfg_.modes, cycle_end_us_);
       roll_.reset();
+      lift_acceleration_.reset();
       return;
     case telemetry::CommandCode::set_mode: return;  // not in the executable set above
   }

@@ -8,7 +8,7 @@ include(GoogleTest)
 function(hins_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} hins_test_scratch GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     HINS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HINS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   set(props "")

@@ -33,6 +33,7 @@
 #include "hins/sim/commands.hpp"
 #include "hins/sim/csv.hpp"
 #include "hins/sim/run_logs.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -140,7 +141,7 @@ TEST(AircraftFusionMonteCarlo, NeesInsideItsBandAndPositionBelowTheReceiverSigma
                     c_sn = col("pos_std_n_m"), c_se = col("pos_std_e_m"), c_sd = col("pos_std_d_m");
   const std::size_t c_std[3] = {c_sn, c_se, c_sd};
   for (int seed = first; seed < first + kRuns; ++seed) {
-    const fs::path dir = fs::path(::testing::TempDir()) / ("hins_aircraft_mc_" + std::to_string(seed));
+    const fs::path dir = hins::test::scratch_dir("hins_aircraft_mc_" + std::to_string(seed));
     fs::remove_all(dir);
     hins::sim::RunArgs a{"aircraft-2h", dir.string(), {}, static_cast<std::uint64_t>(seed), false};
     ASSERT_EQ(hins::sim::command_run(a), 0);

@@ -19,6 +19,7 @@
 
 #include "../drivers/chip_lsb.hpp"
 #include "hins/sim/commands.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -48,7 +49,7 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path run(const std::string& name, std::vector<std::string> sets) {
-  const fs::path out = fs::path(::testing::TempDir()) / ("hins_device_path_" + name);
+  const fs::path out = hins::test::scratch_dir("hins_device_path_" + name);
   fs::remove_all(out);
   sets.push_back("scenario.duration_s=30");
   hins::sim::RunArgs a{"seed-ideal", out.string(), sets, std::nullopt, false};
@@ -145,7 +146,7 @@ TEST(DevicePath, RunIsAllocationFreeAndReplaysByteIdentical) {
   EXPECT_EQ(s["sensor_source"], "devices");
   EXPECT_LT(s["channels"]["autonomous"]["roll_err_max_deg"].get<double>(), 0.1);
 
-  const fs::path rep = fs::path(::testing::TempDir()) / "hins_device_path_replayed";
+  const fs::path rep = hins::test::scratch_dir("hins_device_path_replayed");
   fs::remove_all(rep);
   hins::sim::ReplayArgs r;
   r.sensors = (dev / "sensors.csv").string();

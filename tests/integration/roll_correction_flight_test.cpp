@@ -17,6 +17,7 @@
 #include "flight_csv.hpp"
 #include "seed_flight_scenario.hpp"
 #include "hins/sim/commands.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -33,7 +34,7 @@ struct FlightRoll {
 
 FlightRoll fly(const std::string& scenario, const std::string& tag, std::vector<std::string> sets, double from_s,
                double to_s = 1e9) {
-  const fs::path out = fs::path(::testing::TempDir()) / ("hins_roll_flight_out_" + tag);
+  const fs::path out = hins::test::scratch_dir("hins_roll_flight_out_" + tag);
   fs::remove_all(out);
   hins::sim::RunArgs a{scenario, out.string(), std::move(sets), std::nullopt, false};
   EXPECT_EQ(hins::sim::command_run(a), 0);

@@ -17,6 +17,7 @@
 
 #include "flight_csv.hpp"
 #include "hins/sim/commands.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -35,7 +36,7 @@ struct SaturatedFlight {
 constexpr double kFrom_s = 60;
 
 SaturatedFlight fly(const char* method) {
-  const fs::path out = fs::path(::testing::TempDir()) / (std::string("hins_roll_saturated_") + method);
+  const fs::path out = hins::test::scratch_dir(std::string("hins_roll_saturated_") + method);
   fs::remove_all(out);
   hins::sim::RunArgs a{"seed",
                        out.string(),

@@ -15,13 +15,14 @@
 #include <nlohmann/json.hpp>
 
 #include "hins/sim/commands.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::path(::testing::TempDir()) / ("hins_accuracy_" + name);
+  const fs::path d = hins::test::scratch_dir("hins_accuracy_" + name);
   fs::remove_all(d);
   return d;
 }

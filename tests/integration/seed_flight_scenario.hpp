@@ -7,6 +7,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include "hins/test/scratch_dir.hpp"
 
 namespace hins::test {
 
@@ -20,7 +21,7 @@ inline std::filesystem::path seed_with_segments(const std::string& name, const s
   EXPECT_NE(begin, std::string::npos);
   EXPECT_NE(end, std::string::npos);
   s.replace(begin, end - begin, segments);
-  const fs::path dir = fs::path(::testing::TempDir()) / ("hins_roll_flight_" + name);
+  const fs::path dir = hins::test::scratch_dir("hins_roll_flight_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "scenario.toml") << s;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "hins/sim/commands.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -35,7 +36,7 @@ std::map<long long, std::vector<double>> numeric_rows(const fs::path& csv, std::
 }
 
 TEST(TelemetryRoundTrip, CandumpOfARunDecodesBackToItsNavFileWithinResolution) {
-  const fs::path out = fs::path(::testing::TempDir()) / "hins_telemetry_roundtrip";
+  const fs::path out = hins::test::scratch_dir("hins_telemetry_roundtrip");
   fs::remove_all(out);
   hins::sim::RunArgs a{"seed", out.string(), {"scenario.duration_s=40"}, std::nullopt, false};
   ASSERT_EQ(hins::sim::command_run(a), 0);

@@ -13,6 +13,7 @@
 
 #include "hins/sim/commands.hpp"
 #include "hins/sim/csv.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using hins::sim::CsvTable;
@@ -29,10 +30,9 @@ struct SeedRun {
 const SeedRun& seed_with_outage() {
   static const SeedRun run = [] {
     SeedRun r;
-    const fs::path tmp = fs::path(::testing::TempDir());
-    r.dir = tmp / "hins_two_channels_seed";
+    r.dir = hins::test::scratch_dir("hins_two_channels_seed");
     fs::remove_all(r.dir);
-    const fs::path scenario = tmp / "hins_two_channels_seed.toml";
+    const fs::path scenario = hins::test::scratch_dir("hins_two_channels_seed.toml");
     fs::copy_file(fs::path(HINS_SOURCE_DIR) / "host_sim/scenarios/seed.toml", scenario,
                   fs::copy_options::overwrite_existing);
     std::ofstream(scenario, std::ios::app) << "\n[[sensors.gnss.outage]]\nt_begin_s = 30.0\nt_end_s = 40.0\n";
@@ -111,7 +111,7 @@ TEST(TwoChannelsSeed, SelectedFollowsTheSeedsRuleThroughAnOutage) {
 TEST(TwoChannelsSeed, TheStandardInsTakesTheCorrectedAttitudeWhileGnssIsValid) {
   // Without ABINS and roll correction the autonomous roll runs away (0.36 deg/s): the selected
   // attitude is then the corrected channel's while GNSS is valid (docs/navigation.md).
-  const fs::path dir = fs::path(::testing::TempDir()) / "hins_two_channels_standard";
+  const fs::path dir = hins::test::scratch_dir("hins_two_channels_standard");
   fs::remove_all(dir);
   hins::sim::RunArgs a{"seed-standard", dir.string(), {"scenario.duration_s=40"}, std::nullopt, false};
   ASSERT_EQ(hins::sim::command_run(a), 0);

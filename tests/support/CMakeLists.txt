@@ -17,3 +17,10 @@ target_link_libraries(hins_test_launcher INTERFACE hins_app)
 hins_add_test(support_allocation_counter_test
   SOURCES allocation_counter_test.cpp
   LIBS hins_test_allocation_counter hins_core_options)
+
+# hins_test_scratch: scratch_dir (scratch_dir.hpp), the one place a test writes files: a folder
+# per test process, so tests that ctest runs side by side never share one. Every hins_add_test
+# links it.
+add_library(hins_test_scratch INTERFACE)
+target_include_directories(hins_test_scratch INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hins_test_scratch INTERFACE GTest::gtest)

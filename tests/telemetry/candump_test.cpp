@@ -10,6 +10,7 @@
 #include "hins/sim/input_error.hpp"
 #include "hins/sim/recording_can_bus.hpp"
 #include "hins/telemetry/telemetry_scheduler.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace hins::sim {
 namespace {
@@ -77,7 +78,7 @@ TEST(TlmCandump, ABadLineIsOneErrorNamingFileAndLine) {
 }
 
 TEST(TlmCandump, WriterAndReaderRoundTripAFile) {
-  const auto file = std::filesystem::temp_directory_path() / "tlm_candump_roundtrip.candump";
+  const auto file = hins::test::scratch_dir("tlm_candump_roundtrip.candump");
   CandumpWriter writer(file);
   writer.write(10000, frame(0x100, {9, 8, 7, 6, 5, 4, 3, 2}));
   hal::CanFrame stamped = frame(0x1F0, {1});

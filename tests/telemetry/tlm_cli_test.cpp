@@ -1,7 +1,6 @@
 #include "hins/sim/tlm_cli.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -16,6 +15,7 @@
 #include "hins/sim/solution_assembler.hpp"
 #include "telemetry_stream.hpp"
 #include "tlm_run.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace hins::sim {
 namespace {
@@ -29,19 +29,7 @@ using testing::TlmRun;
 
 namespace fs = std::filesystem;
 
-// A folder of this test process's files, removed when the process ends.
-fs::path scratch(const std::string& name) {
-  struct Dir {
-    fs::path path = fs::temp_directory_path() / ("hins-tlm-test-" + std::to_string(::getpid()));
-    Dir() { fs::create_directories(path); }
-    ~Dir() {
-      std::error_code ignored;
-      fs::remove_all(path, ignored);
-    }
-  };
-  static const Dir dir;
-  return dir.path / name;
-}
+using hins::test::scratch_dir;
 
 // The independent reference flight (360 deg/s roll, 400 m/s) as the firmware would report it:
 // truth as the selected and corrected solution, the gyro's cycle average as the rates.
@@ -56,7 +44,7 @@ const ReferenceTelemetry& reference_telemetry() {
     const std::string dir = std::string(HINS_TEST_DATA_DIR) + "/independent-seedlike-120s/";
     r.truth = read_csv(dir + "truth.csv.gz", columns::truth());
     const CsvTable sensors = read_csv(dir + "sensors.csv.gz", columns::sensors(), columns::sensors_optional());
-    r.log = scratch("reference.candump");
+    r.log = scratch_dir("reference.candump");
     ManualClock clock;
     RecordingCanBus bus(clock);
     telemetry::TelemetryScheduler scheduler(bus);
@@ -89,7 +77,7 @@ double angle_difference_deg(double a, double b) { return std::remainder(a - b, 3
 
 TEST(TlmCli, AReferenceFlightsLogDecodesBackWithinResolution) {
   const ReferenceTelemetry& ref = reference_telemetry();
-  const fs::path csv = scratch("reference.csv");
+  const fs::path csv = scratch_dir("reference.csv");
   const TlmRun r = tlm({ref.log.string(), "--csv", csv.string(), "--once"});
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
@@ -130,7 +118,7 @@ TEST(TlmCli, AnEditedLogReportsLostFramesAndBadChecksums) {
   // The line's last data digit sits in the checksum byte.
   lines[5000].back() = lines[5000].back() == '0' ? '1' : '0';
   lines.erase(lines.begin() + 1000, lines.begin() + 1003);
-  const fs::path edited = scratch("edited.candump");
+  const fs::path edited = scratch_dir("edited.candump");
   std::ofstream out(edited);
   for (const auto& l : lines) out << l << '\n';
   out.close();

@@ -4,6 +4,7 @@
 
 #include "config_files.hpp"
 #include "hins/sim/config_document.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace hins::sim {
 namespace {
@@ -167,7 +168,7 @@ TEST(ConfigErrors, DuplicateKeyIsASyntaxError) {
 }
 
 TEST(ConfigErrors, MissingFileSaysSo) {
-  const auto file = std::filesystem::temp_directory_path() / "hins-config-test" / "absent.toml";
+  const auto file = hins::test::scratch_dir("hins-config-test") / "absent.toml";
   EXPECT_EQ(input_error([&] { ConfigDocument::load(file, {}); }),
             file.string() + ": cannot open for reading");
   EXPECT_EQ(input_error([&] { ConfigDocument::load(file.parent_path(), {}); }),

@@ -7,12 +7,13 @@
 #include <string>
 
 #include "hins/sim/input_error.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace hins::sim::test {
 
 inline std::filesystem::path write_config(const std::string& text) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = std::filesystem::temp_directory_path() / "hins-config-test";
+  const auto dir = hins::test::scratch_dir("hins-config-test");
   std::filesystem::create_directories(dir);
   const auto file = dir / (std::string(info->test_suite_name()) + "." + info->name() + ".toml");
   std::ofstream(file) << text;

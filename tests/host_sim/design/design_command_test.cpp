@@ -10,6 +10,7 @@
 #include "hins/sim/design_command.hpp"
 #include "hins/sim/design_plots.hpp"
 #include "hins/sim/input_error.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace hins::sim {
 namespace {
@@ -84,7 +85,7 @@ TEST(AbinsDesignCommand, TextNamesEachEquationAndFlagsTheChipsOutOfRange) {
 }
 
 TEST(AbinsDesignPlots, WritesFigures4And5AsPng) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "hins_design_plots_test";
+  const std::filesystem::path dir = hins::test::scratch_dir("hins_design_plots_test");
   std::filesystem::remove_all(dir);
   write_design_plots(design_report(parse_design_args({"--rho", "0.4", "--accel-error", "4.9e-5"})), dir);
   for (const char* name : {"fig4_effective_region.png", "fig5_accel_requirement.png"}) {

@@ -8,12 +8,13 @@
 #include <string>
 
 #include "hins/sim/input_error.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace hins::sim::test {
 
 inline std::filesystem::path fresh_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = std::filesystem::temp_directory_path() / "hins-io-test" /
+  const auto dir = hins::test::scratch_dir("hins-io-test") /
                    (std::string(info->test_suite_name()) + "." + info->name());
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);

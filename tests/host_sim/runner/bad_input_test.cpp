@@ -8,13 +8,14 @@
 
 #include "hins/sim/commands.hpp"
 #include "hins/sim/input_error.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::path(::testing::TempDir()) / ("hins_bad_input_" + name);
+  const fs::path d = hins::test::scratch_dir("hins_bad_input_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

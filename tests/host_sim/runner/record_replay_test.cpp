@@ -9,6 +9,7 @@
 #include <string>
 
 #include "hins/sim/commands.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -22,7 +23,7 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::path(::testing::TempDir()) / ("hins_record_replay_" + name);
+  const fs::path d = hins::test::scratch_dir("hins_record_replay_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

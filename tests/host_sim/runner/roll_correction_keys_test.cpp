@@ -15,6 +15,7 @@
 #include "hins/sim/commands.hpp"
 #include "hins/sim/input_error.hpp"
 #include "hins/sim/scenario.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using hins::roll::RollCorrectionMethod;
@@ -107,7 +108,7 @@ nlohmann::json run_seed(const std::string& name, std::vector<std::string> sets, 
 }
 
 TEST(RollCorrectionLog, CsvRowsAndSummaryCountsAgree) {
-  const fs::path out = fs::path(::testing::TempDir()) / "hins_roll_log_seed";
+  const fs::path out = hins::test::scratch_dir("hins_roll_log_seed");
   const nlohmann::json s = run_seed("seed", {}, out);
   const CsvRows c = read_rows(out / "roll_corrections.csv");
   const std::vector<std::string> columns{"t_extremum", "t_applied", "channel", "kind", "roll_before_deg",
@@ -132,7 +133,7 @@ TEST(RollCorrectionLog, CsvRowsAndSummaryCountsAgree) {
 }
 
 TEST(RollCorrectionLog, StandardInsLogsNoCorrections) {
-  const fs::path out = fs::path(::testing::TempDir()) / "hins_roll_log_standard";
+  const fs::path out = hins::test::scratch_dir("hins_roll_log_standard");
   const nlohmann::json s = run_seed("seed-standard", {}, out);
   EXPECT_EQ(s["roll"]["method"], "off");
   EXPECT_EQ(s["roll"]["corrections"], 0);

@@ -8,13 +8,14 @@
 #include <nlohmann/json.hpp>
 
 #include "hins/sim/commands.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 nlohmann::json run_summary(const std::string& name, std::vector<std::string> sets) {
-  const fs::path out = fs::path(::testing::TempDir()) / ("hins_sched_budget_" + name);
+  const fs::path out = hins::test::scratch_dir("hins_sched_budget_" + name);
   fs::remove_all(out);
   sets.push_back("scenario.duration_s=2");
   hins::sim::RunArgs a{"seed-ideal", out.string(), sets, std::nullopt, false};

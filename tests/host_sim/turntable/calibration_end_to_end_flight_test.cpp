@@ -12,6 +12,7 @@
 #include "hins/sim/commands.hpp"
 #include "hins/sim/flight_rate_error.hpp"
 #include "hins/sim/scenario.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace hins::sim {
 namespace {
@@ -27,7 +28,7 @@ FlightErrors fly(const std::string& name, const std::vector<std::string>& sets) 
   const Scenario s = load_scenario("seed-uncalibrated", sets);
   FlightErrors e;
   e.rate = flight_abins_rate_error(s.trajectory, s.sensors, s.seed, s.firmware.abins);
-  const fs::path out = fs::path(::testing::TempDir()) / ("hins_calib_e2e_flight_" + name);
+  const fs::path out = hins::test::scratch_dir("hins_calib_e2e_flight_" + name);
   fs::remove_all(out);
   EXPECT_EQ(command_run(RunArgs{"seed-uncalibrated", out.string(), sets, std::nullopt, false}), 0);
   std::ifstream in(out / "summary.json");

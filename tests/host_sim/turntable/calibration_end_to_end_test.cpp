@@ -16,6 +16,7 @@
 #include "hins/sim/input_error.hpp"
 #include "hins/sim/scenario.hpp"
 #include "hins/sim/turntable_simulator.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace hins::sim {
 namespace {
@@ -60,7 +61,7 @@ TEST(CalibrationEndToEnd, TheCalibratedGeometryCutsTheAbinsRateError) {
 TEST(CalibrationEndToEnd, TheSummarySaysWhichCalibrationFlew) {
   const std::string file = test::lab_calibration("summary", {"--duration", "20"}).parent_path() / "calibration.toml";
   const auto flown = [](std::vector<std::string> sets, const std::string& name) {
-    const fs::path out = fs::path(::testing::TempDir()) / ("hins_calib_e2e_summary_" + name);
+    const fs::path out = hins::test::scratch_dir("hins_calib_e2e_summary_" + name);
     fs::remove_all(out);
     sets.push_back("scenario.duration_s=2");
     EXPECT_EQ(command_run(RunArgs{"seed-uncalibrated", out.string(), sets, std::nullopt, false}), 0);

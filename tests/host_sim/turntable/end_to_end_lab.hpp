@@ -9,11 +9,12 @@
 #include <vector>
 
 #include "hins/sim/calibrate_command.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace hins::sim::test {
 
 inline std::filesystem::path lab_calibration(const std::string& name, std::vector<std::string> extra = {}) {
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / ("hins_calib_e2e_" + name);
+  const std::filesystem::path dir = hins::test::scratch_dir("hins_calib_e2e_" + name);
   std::filesystem::remove_all(dir);
   std::vector<std::string> args{"--program", "tumble", "--noise-class", "board", "--set", "imu.enabled=false",
                                 "--out", dir.string()};

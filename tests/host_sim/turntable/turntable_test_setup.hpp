@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hins/sim/turntable_setup.hpp"
+#include "hins/test/scratch_dir.hpp"
 
 namespace hins::sim::test {
 
@@ -25,7 +26,7 @@ inline void without_noise(TurntableSetup& s) {
 }
 
 inline std::filesystem::path scratch_dir(const std::string& name) {
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / ("hins-turntable-test-" + name);
+  const std::filesystem::path p = hins::test::scratch_dir("hins-turntable-test-" + name);
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p;

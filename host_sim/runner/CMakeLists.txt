@@ -1,5 +1,6 @@
 # host_sim/runner: lockstep runner, scenarios, simulated and recorded flights, logs, summary.
 add_library(hins_sim_runner STATIC
+  src/alignment_survey.cpp
   src/fusion_consistency.cpp
   src/lockstep_runner.cpp
   src/nav_error_stats.cpp

@@ -1,4 +1,5 @@
 // Configuration checks: the seed layout passes; each rule fails on its own, naming the channel.
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -80,7 +81,15 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenLayout{"ch7 sensing along z", 7, {{0.4, 0, 0}, {0, 0, 1}}, AbinsRule::cross_axis_wrong},
         BrokenLayout{"ch8 on the x axis", 8, {{0.4, 0, 0}, {0, 0, 1}}, AbinsRule::cross_arm_wrong},
         BrokenLayout{"ch9 off its axis", 9, {{0.05, 0, 0.4}, {1, 0, 0}}, AbinsRule::cross_arm_wrong},
-        BrokenLayout{"ch9 at O", 9, {{0, 0, 0}, {1, 0, 0}}, AbinsRule::arm_too_short}));
+        BrokenLayout{"ch9 at O", 9, {{0, 0, 0}, {1, 0, 0}}, AbinsRule::arm_too_short}),
+    // ctest lists each case by what is broken ("ch6_at_O"), not by the bytes of its parameter.
+    [](const ::testing::TestParamInfo<BrokenLayout>& p) {
+      std::string name = p.param.what;
+      for (char& c : name) {
+        if (std::isalnum(static_cast<unsigned char>(c)) == 0) c = '_';
+      }
+      return name;
+    });
 
 TEST(AbinsGeometryCheck, FirstBrokenChannelWins) {
   AbinsGeometry g = seed_geometry(0.4);

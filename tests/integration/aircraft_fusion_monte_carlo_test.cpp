@@ -99,6 +99,8 @@ struct NeesSeries {
 
 struct BandResult {
   double inside = 0;        // fraction of epochs whose run average is inside the band
+  double above = 0;         // ... above it (the filter optimistic), and below (pessimistic)
+  double below = 0;
   double tau_epochs = 0;    // integrated autocorrelation time of the inside/outside indicator
   double inside_std = 0;    // the fraction's standard deviation if the filter is consistent
   MeanAndError run_mean;    // of the NEES over the runs
@@ -110,6 +112,12 @@ BandResult judge(const NeesSeries& s, int n, double lo, double hi) {
   for (double sum : s.sum) indicator.push_back(sum / n >= lo && sum / n <= hi ? 1.0 : 0.0);
   for (double v : indicator) b.inside += v;
   b.inside /= static_cast<double>(indicator.size());
+  for (double sum : s.sum) {
+    if (sum / n > hi) b.above += 1;
+    if (sum / n < lo) b.below += 1;
+  }
+  b.above /= static_cast<double>(s.sum.size());
+  b.below /= static_cast<double>(s.sum.size());
   b.tau_epochs = integrated_autocorrelation_time(indicator);
   b.inside_std = std::sqrt(0.95 * 0.05 * b.tau_epochs / static_cast<double>(indicator.size()));
   b.run_mean = over_runs(s.run_means);
@@ -209,10 +217,25 @@ TEST(AircraftFusionMonteCarlo, NeesInsideItsBandAndPositionBelowTheReceiverSigma
     const BandResult& b;
   } quantities[] = {{"position", pos}, {"velocity", vel}, {"attitude", att}};
   for (const auto& q : quantities)
-    std::printf("  NEES %-8s: mean %.3f +- %.3f (standard error over the runs), inside the band %.1f %% of epochs; "
-                "the indicator's autocorrelation time %.0f s, so a consistent filter's fraction is 95 +- %.1f %%\n",
-                q.name, q.b.run_mean.mean, q.b.run_mean.standard_error, 100 * q.b.inside, q.b.tau_epochs,
-                100 * q.b.inside_std);
+    std::printf("  NEES %-8s: mean %.3f +- %.3f (standard error over the runs), inside the band %.1f %% of epochs "
+                "(above %.1f, below %.1f); the indicator's autocorrelation time %.0f s, so a consistent filter's "
+                "fraction is 95 +- %.1f %%\n",
+                q.name, q.b.run_mean.mean, q.b.run_mean.standard_error, 100 * q.b.inside, 100 * q.b.above,
+                100 * q.b.below, q.b.tau_epochs, 100 * q.b.inside_std);
+  // Where in the flight the position's average leaves the band: a stretch every run shares
+  // (the start, a manoeuvre) is a modelling matter, a wandering one is chance.
+  std::printf("  NEES position by 10 min of fixes (run average's mean / %% inside the band):");
+  for (std::size_t b0 = 0; b0 < nees_pos.sum.size(); b0 += 600) {
+    const std::size_t b1 = std::min(b0 + 600, nees_pos.sum.size());
+    double m = 0, in = 0;
+    for (std::size_t i = b0; i < b1; ++i) {
+      const double v = nees_pos.sum[i] / kRuns;
+      m += v;
+      in += v >= lo && v <= hi ? 1 : 0;
+    }
+    std::printf(" %.2f/%.0f", m / static_cast<double>(b1 - b0), 100 * in / static_cast<double>(b1 - b0));
+  }
+  std::printf("\n");
   std::printf("  position error squared over the filter's variance, north/east/down: %.3f/%.3f/%.3f (1 expected)\n",
               normalised_sq[0] / static_cast<double>(normalised_n), normalised_sq[1] / static_cast<double>(normalised_n),
               normalised_sq[2] / static_cast<double>(normalised_n));

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <iostream>
 
+#include "hins/sim/alignment_survey.hpp"
 #include "hins/sim/atomic_output_dir.hpp"
 #include "hins/sim/input_error.hpp"
 #include "hins/sim/json_io.hpp"
@@ -79,11 +80,15 @@ int command_run(const RunArgs& a) {
   AtomicOutputDir out(a.out);
   SimulatedFlight flight(s);
   RunLogs logs(out.path(), true, false);
-  LockstepRunner runner(s.firmware, s.cost_model, flight, logs, flight.device_setup(), flight.gnss_receiver_setup());
+  const AlignmentSurveyError survey = draw_alignment_survey_error(s.alignment_survey, s.seed);
+  LockstepRunner runner(surveyed_firmware_config(s.firmware, survey), s.cost_model, flight, logs, flight.device_setup(),
+                        flight.gnss_receiver_setup());
   const LockstepResult r = runner.run();
   const SummaryContext ctx{s.name, "run", s.seed, to_string(s.sensor_source)};
   nlohmann::ordered_json j = summary_json(ctx, r);
   j["overrides"] = a.sets;
+  j["alignment_survey"] = {{"pos_error_ned_m", {survey.pos_ned_m.x(), survey.pos_ned_m.y(), survey.pos_ned_m.z()}},
+                           {"yaw_error_deg", survey.yaw_deg}};
   write_json_file(out.path() / "summary.json", j);
   if (a.plots) write_error_plots(out.path());
   out.commit();

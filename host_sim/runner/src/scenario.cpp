@@ -146,7 +146,8 @@ SensorSuiteConfig parse_sensors(ConfigTable c, SensorSource& source) {
   return s;
 }
 
-app::FirmwareConfig parse_firmware(ConfigTable f, ConfigTable ab, const TrajectoryStart& start, double arm_m) {
+app::FirmwareConfig parse_firmware(ConfigTable f, ConfigTable ab, const TrajectoryStart& start, double arm_m,
+                                   AlignmentSurveySettings& survey) {
   app::FirmwareConfig fw;
   abins::AbinsConfig& c = fw.abins;
   c.enabled = ab.boolean("enabled", c.enabled);
@@ -158,12 +159,15 @@ app::FirmwareConfig parse_firmware(ConfigTable f, ConfigTable ab, const Trajecto
   c.geometry = abins::seed_geometry(arm_m);
   ConfigTable a = f.table("alignment");
   // The firmware's initial position and heading are configuration (a launcher knows where it
-  // stands); by default the scenario's true start, overridable to study their errors.
+  // stands); by default the scenario's true start, overridable to study their errors; the
+  // survey keys make each run's configuration the start plus errors drawn from the seed.
   fw.alignment.duration_s = a.number("duration_s", 10.0, {0.1, 600});
   fw.alignment.lat_rad = a.number("lat_deg", start.lat_deg, {-90, 90}) * kDeg;
   fw.alignment.lon_rad = a.number("lon_deg", start.lon_deg, {-180, 180}) * kDeg;
   fw.alignment.h_m = a.number("h_m", start.h_m, {-1000, 100000});
   fw.alignment.yaw_rad = a.number("yaw_deg", start.yaw_deg, {-360, 360}) * kDeg;
+  survey.pos_std_m = a.number("survey_pos_std_m", survey.pos_std_m, {0, 1000});
+  survey.yaw_std_deg = a.number("survey_yaw_std_deg", survey.yaw_std_deg, {0, 30});
   return fw;
 }
 
@@ -311,7 +315,7 @@ Scenario load_scenario(const std::string& name_or_path, const std::vector<std::s
   s.gnss_path.corrupt_byte_probability = gp.number("corrupt_byte_probability", 0, {0, 0.1});
   // [abins] is the name for the hybrid switch's keys (abins.enabled, abins.switch_dps).
   s.firmware = parse_firmware(root.table("firmware"), root.table("abins"), s.trajectory.start,
-                              s.sensors.redundant.nominal.channels[0].rho_b_m.norm());
+                              s.sensors.redundant.nominal.channels[0].rho_b_m.norm(), s.alignment_survey);
   parse_fusion(root.table("fusion"), s.sensors.gnss, s.firmware.corrected);
   parse_altitude_aiding(root.table("altitude_aiding"), s.firmware.altitude_aiding);
   parse_modes(root.table("modes"), s.firmware.modes);

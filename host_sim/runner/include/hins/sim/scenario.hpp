@@ -37,6 +37,14 @@ struct GnssPathSettings {
   double corrupt_byte_probability = 0;
 };
 
+// How well the launcher's position and heading, the firmware's configured initial state, are
+// known (firmware.alignment.survey_*): each run draws their errors from its seed
+// (alignment_survey.hpp). 0 = the configuration is the true start.
+struct AlignmentSurveySettings {
+  double pos_std_m = 0;     // per NED axis
+  double yaw_std_deg = 0;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -48,6 +56,7 @@ struct Scenario {
   DeviceModelSettings devices;
   GnssPathSettings gnss_path;
   app::FirmwareConfig firmware;
+  AlignmentSurveySettings alignment_survey;
   TaskCostModel cost_model;
 };
 

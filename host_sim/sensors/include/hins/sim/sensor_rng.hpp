@@ -29,6 +29,7 @@ enum class SensorStream : std::uint64_t {
   kRedundantChannels = 4,
   kAltimeter = 5,
   kGnss = 6,
+  kAlignmentSurvey = 7,  // the launcher's surveyed position and heading (alignment_survey.hpp)
   // The turntable rig (host_sim/turntable): draws of the module's scale factors, temperature
   // coefficients and the IMU triads' errors; the encoders' noise; the logged temperature's noise.
   kTurntableModule = 101,

@@ -2,6 +2,7 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <ostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -55,6 +56,9 @@ struct BrokenLayout {
   AbinsChannel replacement;
   AbinsRule rule;
 };
+
+// What gtest prints for a case (its ctest listing shows it): what is broken.
+void PrintTo(const BrokenLayout& b, std::ostream* os) { *os << b.what; }
 
 class AbinsGeometryRule : public ::testing::TestWithParam<BrokenLayout> {};
 

@@ -10,7 +10,9 @@
 //   from the series' integrated autocorrelation time;
 // * the runs are independent, so each quantity's per-run mean over the flight gives a standard
 //   error for the N-run mean;
-// * the filter's own covariance says what RMS the optimum reaches on this receiver.
+// * the filter's own covariance says what RMS the optimum reaches on this receiver;
+// * a 10 min profile of the position's average shows whether the epochs outside the band share
+//   a phase of the flight (a modelling matter) or wander (chance).
 // It asserts what is statistically meaningful and met (NIS; the NEES means within 2.5 standard
 // errors of 3; every band fraction within 2.5 of its standard deviations of 0.95; the RMS within
 // 2.5 standard errors of the filter's predicted RMS), so that they cannot get worse unnoticed.
@@ -140,6 +142,18 @@ TEST(AircraftFusionMonteCarlo, NeesInsideItsBandAndPositionBelowTheReceiverSigma
   const char* first_env = std::getenv("HINS_MC_FIRST_SEED");
   const int first = first_env != nullptr ? std::atoi(first_env) : 1;
   ASSERT_GE(first, 1) << "HINS_MC_FIRST_SEED";
+  // HINS_MC_SET: `--set` overrides for every run, separated by ';' (docs/fusion.md flies
+  // "firmware.alignment.survey_pos_std_m=0;firmware.alignment.survey_yaw_std_deg=0" to show the
+  // exact start the firmware used to be configured with).
+  std::vector<std::string> sets;
+  if (const char* set_env = std::getenv("HINS_MC_SET")) {
+    std::string all = set_env;
+    for (std::size_t b = 0; b <= all.size();) {
+      const std::size_t e = std::min(all.find(';', b), all.size());
+      if (e > b) sets.push_back(all.substr(b, e - b));
+      b = e + 1;
+    }
+  }
   const std::vector<std::string>& fc = hins::sim::fusion_columns();
   const auto col = [&fc](const char* name) {
     return static_cast<std::size_t>(std::find(fc.begin(), fc.end(), name) - fc.begin());
@@ -151,7 +165,7 @@ TEST(AircraftFusionMonteCarlo, NeesInsideItsBandAndPositionBelowTheReceiverSigma
   for (int seed = first; seed < first + kRuns; ++seed) {
     const fs::path dir = hins::test::scratch_dir("hins_aircraft_mc_" + std::to_string(seed));
     fs::remove_all(dir);
-    hins::sim::RunArgs a{"aircraft-2h", dir.string(), {}, static_cast<std::uint64_t>(seed), false};
+    hins::sim::RunArgs a{"aircraft-2h", dir.string(), sets, static_cast<std::uint64_t>(seed), false};
     ASSERT_EQ(hins::sim::command_run(a), 0);
     const hins::sim::CsvTable e = hins::sim::read_csv(dir / "errors_corrected.csv", hins::sim::error_columns());
     std::vector<std::array<double, 3>> error_ned;  // by 100 Hz cycle index
@@ -211,6 +225,7 @@ TEST(AircraftFusionMonteCarlo, NeesInsideItsBandAndPositionBelowTheReceiverSigma
   const double sigma_h = std::sqrt(2 * (0.3 * 0.3 + 1.0 * 1.0));
   std::printf("aircraft-2h Monte-Carlo, N = %d (seeds %d-%d), %zu epochs each\n", kRuns, first, first + kRuns - 1,
               nees_pos.sum.size());
+  for (const std::string& o : sets) std::printf("  --set %s\n", o.c_str());
   std::printf("  band of the %d-run average NEES: [%.3f, %.3f]\n", kRuns, lo, hi);
   const struct {
     const char* name;

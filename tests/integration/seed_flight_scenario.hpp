@@ -21,9 +21,7 @@ inline std::filesystem::path seed_with_segments(const std::string& name, const s
   EXPECT_NE(begin, std::string::npos);
   EXPECT_NE(end, std::string::npos);
   s.replace(begin, end - begin, segments);
-  const fs::path dir = hins::test::scratch_dir("hins_roll_flight_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = hins::test::fresh_scratch_dir("hins_roll_flight_" + name);
   std::ofstream(dir / "scenario.toml") << s;
   return dir / "scenario.toml";
 }

@@ -24,3 +24,9 @@ hins_add_test(support_allocation_counter_test
 add_library(hins_test_scratch INTERFACE)
 target_include_directories(hins_test_scratch INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hins_test_scratch INTERFACE GTest::gtest)
+
+# hins_test_input_error: input_error (input_error_message.hpp), the one way a test reads the
+# message of a refused input.
+add_library(hins_test_input_error INTERFACE)
+target_include_directories(hins_test_input_error INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hins_test_input_error INTERFACE hins_sim_config)

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <string>
 
-#include "hins/sim/input_error.hpp"
 #include "hins/test/scratch_dir.hpp"
+#include "hins/test/input_error_message.hpp"
 
 namespace hins::sim::test {
 
@@ -20,15 +20,6 @@ inline std::filesystem::path write_config(const std::string& text) {
   return file;
 }
 
-// The one-line message of the InputError that f throws ("(no error)" if it throws none).
-template <typename F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using hins::test::input_error;
 
 }  // namespace hins::sim::test

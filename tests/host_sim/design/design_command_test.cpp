@@ -11,6 +11,7 @@
 #include "hins/sim/design_plots.hpp"
 #include "hins/sim/input_error.hpp"
 #include "hins/test/scratch_dir.hpp"
+#include "hins/test/input_error_message.hpp"
 
 namespace hins::sim {
 namespace {
@@ -18,12 +19,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180;
 
 std::string error_of(const std::vector<std::string>& args) {
-  try {
-    parse_design_args(args);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return hins::test::input_error([&] { parse_design_args(args); });
 }
 
 TEST(AbinsDesignCommand, BadInputIsOneLineNamingTheOption) {

@@ -7,18 +7,14 @@
 #include <sstream>
 #include <string>
 
-#include "hins/sim/input_error.hpp"
 #include "hins/test/scratch_dir.hpp"
+#include "hins/test/input_error_message.hpp"
 
 namespace hins::sim::test {
 
 inline std::filesystem::path fresh_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = hins::test::scratch_dir("hins-io-test") /
-                   (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return hins::test::fresh_scratch_dir(std::string(info->test_suite_name()) + "." + info->name());
 }
 
 inline void write_text(const std::filesystem::path& file, const std::string& text) {
@@ -32,15 +28,6 @@ inline std::string read_text(const std::filesystem::path& file) {
   return s.str();
 }
 
-// The one-line message of the InputError that f throws ("(no error)" if it throws none).
-template <typename F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using hins::test::input_error;
 
 }  // namespace hins::sim::test

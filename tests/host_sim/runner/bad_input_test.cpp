@@ -9,15 +9,14 @@
 #include "hins/sim/commands.hpp"
 #include "hins/sim/input_error.hpp"
 #include "hins/test/scratch_dir.hpp"
+#include "hins/test/input_error_message.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = hins::test::scratch_dir("hins_bad_input_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const fs::path d = hins::test::fresh_scratch_dir("hins_bad_input_" + name);
   return d;
 }
 
@@ -30,20 +29,14 @@ const std::string kMinimal =
     "[scenario]\nname = \"tiny\"\n[start]\nlat_deg = 50.0\nlon_deg = 36.2\nh_m = 1000.0\n"
     "[[segment]]\nduration_s = 1.0\n[sensors]\nsource = \"exact\"\n[firmware.alignment]\nduration_s = 0.5\n";
 
-// Runs and returns the InputError message; fails the test if none is thrown.
+// Runs and returns the InputError message ("(no error)" if the run is accepted).
 std::string run_error(const std::string& scenario, const fs::path& out, std::vector<std::string> sets = {}) {
   hins::sim::RunArgs a;
   a.scenario = scenario;
   a.out = out.string();
   a.sets = std::move(sets);
   a.plots = false;
-  try {
-    hins::sim::command_run(a);
-  } catch (const hins::sim::InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError for " << scenario;
-  return {};
+  return hins::test::input_error([&] { hins::sim::command_run(a); });
 }
 
 TEST(BadInput, MinimalScenarioRuns) {
@@ -85,7 +78,7 @@ TEST(BadInput, FailedRunLeavesAnExistingOutputFolderIntact) {
   fs::create_directories(d / "out");
   write(d / "out" / "marker.txt", "old");
   write(d / "s.toml", kMinimal + "[firmware]\nbogus = 1\n");
-  run_error((d / "s.toml").string(), d / "out");
+  EXPECT_NE(run_error((d / "s.toml").string(), d / "out"), "(no error)");
   EXPECT_TRUE(fs::exists(d / "out" / "marker.txt"));
   for (const auto& e : fs::directory_iterator(d))  // and no temporary folder was left beside it
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();

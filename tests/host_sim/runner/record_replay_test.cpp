@@ -23,9 +23,7 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = hins::test::scratch_dir("hins_record_replay_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const fs::path d = hins::test::fresh_scratch_dir("hins_record_replay_" + name);
   return d;
 }
 

@@ -16,6 +16,7 @@
 #include "hins/sim/input_error.hpp"
 #include "hins/sim/scenario.hpp"
 #include "hins/test/scratch_dir.hpp"
+#include "hins/test/input_error_message.hpp"
 
 namespace fs = std::filesystem;
 using hins::roll::RollCorrectionMethod;
@@ -25,13 +26,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string load_error(const std::string& scenario, const std::vector<std::string>& sets) {
-  try {
-    hins::sim::load_scenario(scenario, sets);
-  } catch (const hins::sim::InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError";
-  return {};
+  return hins::test::input_error([&] { hins::sim::load_scenario(scenario, sets); });
 }
 
 TEST(RollCorrectionKeys, SeedUsesRefinedAndTheStandardInsHasNone) {

@@ -11,7 +11,7 @@ hins_add_test(sim_turntable_test
     turntable_setup_test.cpp
     turntable_simulator_test.cpp
     turntable_thermal_test.cpp
-  LIBS hins_sim_turntable)
+  LIBS hins_sim_turntable hins_test_input_error)
 hins_add_test(sim_turntable_table1_test
   SOURCES table1_study_test.cpp
   LIBS hins_sim_turntable
@@ -21,7 +21,7 @@ hins_add_test(sim_turntable_table1_test
 # full flights that give the docs' table are LABELS long.
 hins_add_test(sim_calibration_end_to_end_test
   SOURCES calibration_end_to_end_test.cpp
-  LIBS hins_sim_turntable hins_sim_cli)
+  LIBS hins_sim_turntable hins_sim_cli hins_test_input_error)
 hins_add_test(sim_calibration_end_to_end_flight_test
   SOURCES calibration_end_to_end_flight_test.cpp
   LIBS hins_sim_turntable hins_sim_cli

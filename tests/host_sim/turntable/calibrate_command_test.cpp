@@ -6,6 +6,8 @@
 #include "hins/sim/csv.hpp"
 #include "hins/sim/input_error.hpp"
 #include "turntable_test_setup.hpp"
+#include "hins/test/scratch_dir.hpp"
+#include "hins/test/input_error_message.hpp"
 
 namespace hins::sim {
 namespace {
@@ -20,7 +22,7 @@ inline CalibrationExpectations expecting(std::optional<double> arm, bool imu = f
 }
 
 TEST(TurntableCommand, SimulatesCalibratesAndWritesWhatTheReadersAccept) {
-  const std::filesystem::path dir = test::scratch_dir("command") / "run";
+  const std::filesystem::path dir = hins::test::fresh_scratch_dir("command") / "run";
   testing::internal::CaptureStdout();
   EXPECT_EQ(command_calibrate({"--program", "seed-simple", "--duration", "10", "--noise-class", "medium", "--seed", "3",
                                "--out", dir.string()}),
@@ -54,18 +56,13 @@ TEST(TurntableCommand, SimulatesCalibratesAndWritesWhatTheReadersAccept) {
 
 std::string error_of(const std::vector<std::string>& args) {
   testing::internal::CaptureStdout();
-  try {
-    command_calibrate(args);
-  } catch (const InputError& e) {
-    testing::internal::GetCapturedStdout();
-    return e.what();
-  }
+  const std::string message = hins::test::input_error([&] { command_calibrate(args); });
   testing::internal::GetCapturedStdout();
-  return "(no error)";
+  return message;
 }
 
 TEST(TurntableCommand, RefusesAProgramThatCannotSeeAndBadArguments) {
-  const std::string out = (test::scratch_dir("refused") / "x").string();
+  const std::string out = (hins::test::fresh_scratch_dir("refused") / "x").string();
   const struct {
     std::vector<std::string> args;
     std::string expected;

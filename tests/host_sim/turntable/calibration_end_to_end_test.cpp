@@ -17,6 +17,7 @@
 #include "hins/sim/scenario.hpp"
 #include "hins/sim/turntable_simulator.hpp"
 #include "hins/test/scratch_dir.hpp"
+#include "hins/test/input_error_message.hpp"
 
 namespace hins::sim {
 namespace {
@@ -78,14 +79,9 @@ TEST(CalibrationEndToEnd, RefusesABadCalibrationFileNamingItAndWhy) {
   const fs::path dir = test::lab_calibration("bad", {"--duration", "20"}).parent_path();
   const std::string file = (dir / "calibration.toml").string();
   const auto refusal = [](std::vector<std::string> sets) {
-    try {
-      load_scenario("seed-uncalibrated", sets);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return hins::test::input_error([&] { load_scenario("seed-uncalibrated", sets); });
   };
-  EXPECT_EQ(refusal({"calibration.file=" + file}), "accepted");
+  EXPECT_EQ(refusal({"calibration.file=" + file}), "(no error)");
   EXPECT_NE(refusal({"calibration.file=" + file, "sensors.redundant.arm_m=0.3"}).find("the module's nominal arm is 0.3"),
             std::string::npos);
   EXPECT_NE(refusal({"calibration.file=" + file, "calibration.not_before=\"2999-01-01\""}).find("(stale)"),

@@ -8,6 +8,8 @@
 #include "hins/sim/input_error.hpp"
 #include "hins/sim/turntable_simulator.hpp"
 #include "turntable_test_setup.hpp"
+#include "hins/test/scratch_dir.hpp"
+#include "hins/test/input_error_message.hpp"
 
 namespace hins::sim {
 namespace {
@@ -36,7 +38,7 @@ calib::ModuleCalibration example() {
 const CalibrationFileInfo kInfo{"2025-03-01T12:00:00Z", "seed-simple", "test", 0.4};
 
 std::filesystem::path written(const calib::ModuleCalibration& c, const std::string& name) {
-  const std::filesystem::path file = test::scratch_dir(name) / "calibration.toml";
+  const std::filesystem::path file = hins::test::fresh_scratch_dir(name) / "calibration.toml";
   write_calibration_file(file, c, kInfo);
   return file;
 }
@@ -61,12 +63,7 @@ TEST(TurntableCalibrationFile, RoundTripKeepsEveryValue) {
 }
 
 std::string error_of(const std::filesystem::path& file, const CalibrationExpectations& expect = {}) {
-  try {
-    read_calibration_file(file, expect);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return hins::test::input_error([&] { read_calibration_file(file, expect); });
 }
 
 std::string text_of(const std::filesystem::path& f) {
@@ -99,7 +96,7 @@ TEST(TurntableCalibrationFile, RefusesAMismatchingOrStaleFile) {
 }
 
 TEST(TurntableCalibrationFile, RefusesMalformedFilesWithOneLine) {
-  const std::filesystem::path dir = test::scratch_dir("malformed");
+  const std::filesystem::path dir = hins::test::fresh_scratch_dir("malformed");
   const struct {
     std::string text, expected;
   } cases[] = {

@@ -9,6 +9,8 @@
 #include "hins/sim/input_error.hpp"
 #include "hins/sim/turntable_simulator.hpp"
 #include "turntable_test_setup.hpp"
+#include "hins/test/scratch_dir.hpp"
+#include "hins/test/input_error_message.hpp"
 
 namespace hins::sim {
 namespace {
@@ -17,7 +19,7 @@ TEST(TurntableLog, RecordedLogCalibratesToTheBitAsTheSimulation) {
   const TurntableSetup s = test::program_setup("seed-simple", {"program.duration_s=10"});
   TurntableSimulator sim(s);
   const std::vector<TurntableRecord> rec = sim.record();
-  const std::filesystem::path file = test::scratch_dir("log") / "turntable.csv";
+  const std::filesystem::path file = hins::test::fresh_scratch_dir("log") / "turntable.csv";
   write_turntable_log(file, rec, {"a comment"});
   const std::vector<TurntableRecord> back = read_turntable_log(file);
   ASSERT_EQ(back.size(), rec.size());
@@ -31,7 +33,7 @@ TEST(TurntableLog, UnwrapsWrappedEncoderAngles) {
   const TurntableSetup s = test::program_setup("tumble", {"program.duration_s=10", "imu.enabled=false"});
   TurntableSimulator sim(s);
   std::vector<TurntableRecord> rec = sim.record();
-  const std::filesystem::path file = test::scratch_dir("wrap") / "turntable.csv";
+  const std::filesystem::path file = hins::test::fresh_scratch_dir("wrap") / "turntable.csv";
   std::vector<TurntableRecord> wrapped = rec;
   for (TurntableRecord& r : wrapped)
     for (double& a : r.angle_deg) a = std::remainder(a, 360.0);
@@ -43,14 +45,9 @@ TEST(TurntableLog, UnwrapsWrappedEncoderAngles) {
 }
 
 std::string error_of(const std::string& text) {
-  const std::filesystem::path file = test::scratch_dir("badlog") / "turntable.csv";
+  const std::filesystem::path file = hins::test::fresh_scratch_dir("badlog") / "turntable.csv";
   std::ofstream(file) << text;
-  try {
-    read_turntable_log(file);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return hins::test::input_error([&] { read_turntable_log(file); });
 }
 
 const std::string kHeader = "t,outer_deg,middle_deg,inner_deg,outer_dps,middle_dps,inner_dps,temp_c,a1,a2,a3,a4,a5,a6,a7,a8,a9";

@@ -7,6 +7,8 @@
 
 #include "hins/sim/input_error.hpp"
 #include "turntable_test_setup.hpp"
+#include "hins/test/scratch_dir.hpp"
+#include "hins/test/input_error_message.hpp"
 
 namespace hins::sim {
 namespace {
@@ -50,14 +52,9 @@ TEST(TurntableProgram, SeedSimpleIsTheSeedsMotion) {
 }
 
 std::string error_of(const std::string& toml, const std::vector<std::string>& sets = {}) {
-  const std::filesystem::path file = test::scratch_dir("setup") / "bad.toml";
+  const std::filesystem::path file = hins::test::fresh_scratch_dir("setup") / "bad.toml";
   std::ofstream(file) << toml;
-  try {
-    load_turntable_setup(file.string(), sets);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return hins::test::input_error([&] { load_turntable_setup(file.string(), sets); });
 }
 
 TEST(TurntableProgram, BadProgramFilesGiveOneInputErrorLine) {

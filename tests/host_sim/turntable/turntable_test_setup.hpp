@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "hins/sim/turntable_setup.hpp"
-#include "hins/test/scratch_dir.hpp"
 
 namespace hins::sim::test {
 
@@ -23,13 +22,6 @@ inline void without_noise(TurntableSetup& s) {
     t->instability_std = 0;
     t->bits = 0;
   }
-}
-
-inline std::filesystem::path scratch_dir(const std::string& name) {
-  const std::filesystem::path p = hins::test::scratch_dir("hins-turntable-test-" + name);
-  std::filesystem::remove_all(p);
-  std::filesystem::create_directories(p);
-  return p;
 }
 
 }  // namespace hins::sim::test

@@ -37,4 +37,13 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   return root.path / name;
 }
 
+// The folder `name` in this process's scratch folder, emptied and created: for a test that
+// writes a run of files and checks what is there.
+inline std::filesystem::path fresh_scratch_dir(const std::string& name) {
+  const std::filesystem::path p = scratch_dir(name);
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
 }  // namespace hins::test

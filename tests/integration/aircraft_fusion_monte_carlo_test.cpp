@@ -111,15 +111,14 @@ struct BandResult {
 BandResult judge(const NeesSeries& s, int n, double lo, double hi) {
   BandResult b;
   std::vector<double> indicator;
-  for (double sum : s.sum) indicator.push_back(sum / n >= lo && sum / n <= hi ? 1.0 : 0.0);
-  for (double v : indicator) b.inside += v;
-  b.inside /= static_cast<double>(indicator.size());
   for (double sum : s.sum) {
-    if (sum / n > hi) b.above += 1;
-    if (sum / n < lo) b.below += 1;
+    const double average = sum / n;
+    indicator.push_back(average >= lo && average <= hi ? 1.0 : 0.0);
+    b.inside += indicator.back();
+    b.above += average > hi ? 1.0 : 0.0;
+    b.below += average < lo ? 1.0 : 0.0;
   }
-  b.above /= static_cast<double>(s.sum.size());
-  b.below /= static_cast<double>(s.sum.size());
+  for (double* fraction : {&b.inside, &b.above, &b.below}) *fraction /= static_cast<double>(indicator.size());
   b.tau_epochs = integrated_autocorrelation_time(indicator);
   b.inside_std = std::sqrt(0.95 * 0.05 * b.tau_epochs / static_cast<double>(indicator.size()));
   b.run_mean = over_runs(s.run_means);

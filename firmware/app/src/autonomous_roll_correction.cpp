@@ -20,8 +20,10 @@ nav::ImuIncrement AutonomousRollCorrection::condition(const nav::ImuIncrement& i
 }
 
 void AutonomousRollCorrection::correct(const sensing::CycleSample& s, const Eigen::Vector3d& v_lift_ned_mps,
-                                       const roll::LiftAcceleration& a_lift, nav::NavState& state) {
+                                       const roll::KinematicAccelerationEstimate& lift_acceleration,
+                                       nav::NavState& state) {
   if (corrector_.config().method == roll::RollCorrectionMethod::off) return;
+  const roll::LiftAcceleration a_lift = lift_acceleration.estimate(state.q_nb);
   roll::RollInputs in;
   roll::set_lateral_from_sample(s, corrector_.config().source, in);
   in.spin_rate_radps = spin_rate_radps_;

@@ -199,7 +199,7 @@ void FirmwareApp::nav_autonomous() {
   // 3 m/s^2 turn tilts the lift 17 deg); the channel's own position and velocity take no fix.
   const bool gnss = gnss_valid();
   lift_acceleration_.update(sample_.t_us, corrected_.state().v_ned_mps, gnss);
-  roll_.correct(sample_, gnss ? corrected_.state().v_ned_mps : s.v_ned_mps, lift_acceleration_.estimate(s.q_nb), s);
+  roll_.correct(sample_, gnss ? corrected_.state().v_ned_mps : s.v_ned_mps, lift_acceleration_, s);
   autonomous_mode_ = navigating_on(rate_.source);
 }
 

@@ -33,19 +33,23 @@ void set_lateral_from_sample(const sensing::CycleSample& s, LateralSource source
   switch (source) {
     case LateralSource::redundant_radial:
       f = {a[1], a[2]};
-      bits_y = saturated_channel(1), bits_z = saturated_channel(2);
+      bits_y = saturated_channel(1);
+      bits_z = saturated_channel(2);
       break;
     case LateralSource::redundant_opposite:
       f = {-a[4], -a[5]};
-      bits_y = saturated_channel(4), bits_z = saturated_channel(5);
+      bits_y = saturated_channel(4);
+      bits_z = saturated_channel(5);
       break;
     case LateralSource::redundant_pairs:
       f = {0.5 * (a[1] - a[4]), 0.5 * (a[2] - a[5])};
-      bits_y = saturated_channel(1) | saturated_channel(4), bits_z = saturated_channel(2) | saturated_channel(5);
+      bits_y = saturated_channel(1) | saturated_channel(4);
+      bits_z = saturated_channel(2) | saturated_channel(5);
       break;
     case LateralSource::imu:
       f = {s.acc_mps2.y(), s.acc_mps2.z()};
-      bits_y = sensing::saturated_acc(1), bits_z = sensing::saturated_acc(2);
+      bits_y = sensing::saturated_acc(1);
+      bits_z = sensing::saturated_acc(2);
       break;
   }
   const std::uint32_t clipped = sensing::saturated_channels(s);

@@ -4,7 +4,7 @@
 // gains two calls per cycle.
 //
 //   autonomous_.update(roll_.condition(increment));          // before the step
-//   roll_.correct(sample, v_lift_ned_mps, a_lift, autonomous_.mutable_state());  // after it
+//   roll_.correct(sample, v_lift_ned_mps, lift_acceleration, autonomous_.mutable_state());  // after it
 //
 // condition() takes the estimated roll-rate scale error out of the x increment when the config
 // asks for increment feedback, and keeps the spin rate the channel integrates (the hybrid
@@ -27,11 +27,12 @@ class AutonomousRollCorrection {
   void reset();
 
   nav::ImuIncrement condition(const nav::ImuIncrement& inc);
-  // v_lift_ned_mps and a_lift: the velocity and kinematic acceleration the expected lift is formed
-  // with (expected_specific_force_n: eq. (1) with the Coriolis and transport terms); the channel's
-  // own velocity and 0 until a corrected channel provides better ones.
+  // v_lift_ned_mps and lift_acceleration: the velocity and kinematic acceleration the expected
+  // lift is formed with (expected_specific_force_n: eq. (1) with the Coriolis and transport
+  // terms); the channel's own velocity and 0 until a corrected channel provides better ones. The
+  // acceleration is estimated here, for the channel's attitude, and only when a method runs.
   void correct(const sensing::CycleSample& s, const Eigen::Vector3d& v_lift_ned_mps,
-               const roll::LiftAcceleration& a_lift, nav::NavState& state);
+               const roll::KinematicAccelerationEstimate& lift_acceleration, nav::NavState& state);
 
   // This cycle's result (records for roll_corrections.csv); cleared by condition().
   const roll::RollCorrectionResult& result() const { return result_; }

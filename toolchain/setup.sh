@@ -17,7 +17,22 @@ packages=(
   # cross toolchains of the presets (aarch64-linux, armhf-linux, cortex-m7)
   gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib libnewlib-arm-none-eabi
   g++-aarch64-linux-gnu g++-arm-linux-gnueabihf
+  # cross-built tests run under qemu-user
+  qemu-user-static
+  # packaging (cpack DEB: dpkg-shlibdeps) and its install test into a fresh Debian root
+  dpkg-dev file debootstrap
 )
+
+# Target libraries of the Linux board presets (and GoogleTest / Google Benchmark for their tests),
+# through Debian multiarch. Multi-Arch: same
+# packages must match the host's version, so installing them may also upgrade the host's
+# libc6 (and zlib1g, ...) to the mirror's current point release.
+foreign_arches=(arm64 armhf)
+target_packages=(libstdc++6 zlib1g-dev libtomlplusplus-dev libgpiod-dev
+                 libgtest-dev libgmock-dev libbenchmark-dev)
+for arch in "${foreign_arches[@]}"; do
+  for p in "${target_packages[@]}"; do packages+=("$p:$arch"); done
+done
 
 missing=()
 for p in "${packages[@]}"; do
@@ -35,6 +50,12 @@ echo "setup: installing ${missing[*]}"
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
+for arch in "${foreign_arches[@]}"; do
+  if ! dpkg --print-foreign-architectures | grep -qx "$arch"; then
+    echo "setup: adding the dpkg architecture $arch (multiarch)"
+    $SUDO dpkg --add-architecture "$arch"
+  fi
+done
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 echo "setup: done"

@@ -41,8 +41,21 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# The DBC test's one npm dependency (candied, pinned by package-lock.json), installed here so
+# that the test suite itself runs offline; skipped when the installed tree matches the lock file.
+install_dbc_check_modules() {
+  local dir
+  dir="$(cd "$(dirname "$0")/.." && pwd)/tests/telemetry/dbc_check"
+  if ! cmp -s "$dir/package-lock.json" "$dir/node_modules/.hins-package-lock.json" 2>/dev/null; then
+    echo "setup: npm ci in tests/telemetry/dbc_check"
+    (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+    cp "$dir/package-lock.json" "$dir/node_modules/.hins-package-lock.json"
+  fi
+}
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
+  install_dbc_check_modules
   exit 0
 fi
 
@@ -58,4 +71,5 @@ for arch in "${foreign_arches[@]}"; do
 done
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+install_dbc_check_modules
 echo "setup: done"

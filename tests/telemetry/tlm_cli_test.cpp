@@ -140,9 +140,9 @@ TEST(TlmCli, TheLiveInterfaceFailsWithOneClearLineWhenItCannotBeOpened) {
 
 TEST(TlmCli, BadInputAndBadUsageAreOneLineAndAnExitStatus) {
   const TlmRun bad_line = tlm({"-"}, false, "(0.000000) can0 100#00\nnot a candump line\n");
-  EXPECT_EQ(bad_line.rc, 1);
+  EXPECT_EQ(bad_line.rc, 2);  // bad input: 2, as for hins-sim (issue 23: it was 1)
   EXPECT_EQ(bad_line.err.rfind("hins-tlm: <stdin>:2: 'not a candump line': ", 0), 0u) << bad_line.err;
-  EXPECT_EQ(tlm({"/nonexistent/run.candump"}).rc, 1);
+  EXPECT_EQ(tlm({"/nonexistent/run.candump"}).rc, 2);
   EXPECT_EQ(tlm({}).rc, 2);
   EXPECT_EQ(tlm({"--bogus", "x"}).rc, 2);
   EXPECT_EQ(tlm({"a.candump", "-i", "can0"}).rc, 2);

@@ -1,7 +1,7 @@
 // hins-sim: host-in-the-loop simulation and replay of the hins firmware.
-//   hins-sim run SCENARIO --out DIR [--set key=value ...] [--seed N] [--no-plots]
+//   hins-sim run SCENARIO --out DIR [--set key=value ...] [--seed N] [--no-plots] [--force]
 //   hins-sim replay --sensors FILE [--gnss FILE] [--alt FILE] --config SCENARIO --out DIR [--truth FILE]
-//                   [--set key=value ...]
+//                   [--set key=value ...] [--seed N] [--force]
 // Exit status: 0 success, 2 bad command line or bad input (one line on stderr), 1 other failure.
 #include <cstdio>
 #include <exception>
@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "hins/sim/atomic_output_dir.hpp"
 #include "hins/sim/commands.hpp"
 #include "hins/sim/calibrate_command.hpp"
 #include "hins/sim/design_command.hpp"
@@ -17,13 +18,15 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: hins-sim run SCENARIO --out DIR [--set key=value ...] [--seed N] [--no-plots]\n"
+    "usage: hins-sim run SCENARIO --out DIR [--set key=value ...] [--seed N] [--no-plots] [--force]\n"
     "       hins-sim replay --sensors FILE [--gnss FILE] [--alt FILE] --config SCENARIO --out DIR\n"
-    "                       [--truth FILE] [--set key=value ...]\n"
+    "                       [--truth FILE] [--set key=value ...] [--seed N] [--force]\n"
     "       hins-sim design --rho R --accel-error DA [--omega W ...] [--json] [--plots DIR] (docs/abins.md)\n"
     "       hins-sim calibrate ...    (turntable calibration of the accelerometer block, docs/calibration.md)\n"
     "       hins-sim scenarios        (lists the built-in scenarios)\n"
-    "SCENARIO is a file path or the name of a file in host_sim/scenarios/.\n";
+    "SCENARIO is a file path or the name of a file in host_sim/scenarios/.\n"
+    "--out DIR replaces DIR only if it is empty or an earlier hins-sim output (it holds .hins-output);\n"
+    "--force replaces any folder. replay --seed N: the recorded run's --seed, if it had one.\n";
 
 }  // namespace
 
@@ -46,6 +49,9 @@ int main(int argc, char** argv) {
     std::cerr << "hins-sim: " << e.what() << "\n" << kUsage;
     return 2;
   } catch (const hins::sim::InputError& e) {
+    std::cerr << "hins-sim: " << e.what() << "\n";
+    return 2;
+  } catch (const hins::sim::OutputRefused& e) {
     std::cerr << "hins-sim: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <stdexcept>
 
 #include "hins/sim/input_error.hpp"
 
@@ -21,7 +22,8 @@ namespace {
   std::string hint;
   if (err == EAFNOSUPPORT) hint = " (this kernel has no SocketCAN: load can and can_raw, or read a candump log)";
   if (err == ENODEV) hint = " (no such interface: see `ip link`)";
-  throw InputError("cannot open CAN interface '" + iface + "': " + what + ": " + std::strerror(err) + hint);
+  // A device that is absent or refuses is a runtime failure (exit 1), not bad input.
+  throw std::runtime_error("cannot open CAN interface '" + iface + "': " + what + ": " + std::strerror(err) + hint);
 }
 
 }  // namespace

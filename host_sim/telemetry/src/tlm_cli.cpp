@@ -248,10 +248,10 @@ int run_tlm(const std::vector<std::string>& args, std::istream& in, std::ostream
   } catch (const UsageError& e) {
     err << "hins-tlm: " << e.what() << '\n' << kUsage;
     return 2;
-  } catch (const InputError& e) {
+  } catch (const InputError& e) {  // bad input: 2, as for hins-sim
     err << "hins-tlm: " << e.what() << '\n';
-    return 1;
-  } catch (const OutputError& e) {
+    return 2;
+  } catch (const std::exception& e) {  // output, devices, anything unexpected: a runtime failure
     err << "hins-tlm: " << e.what() << '\n';
     return 1;
   }

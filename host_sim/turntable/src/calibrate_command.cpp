@@ -29,6 +29,7 @@ struct CalibrateArgs {
   std::vector<std::string> sets;
   std::optional<std::uint64_t> seed;
   int runs = 20;
+  bool force = false;  // --force: replace --out DIR even if hins-sim did not write it
 };
 
 [[noreturn]] void usage(const std::string& problem) {
@@ -59,6 +60,7 @@ CalibrateArgs parse(const std::vector<std::string>& args) {
     const std::string& o = args[i];
     if (o == "--program") a.programs.push_back(value_of(args, i));
     else if (o == "--out") a.out = value_of(args, i);
+    else if (o == "--force") a.force = true;
     else if (o == "--log") { set_mode(CalibrateArgs::Mode::log, o); a.log = value_of(args, i); }
     else if (o == "--observability") set_mode(CalibrateArgs::Mode::observability, o);
     else if (o == "--table1") set_mode(CalibrateArgs::Mode::table1, o);
@@ -158,7 +160,7 @@ int calibrate_and_write(const TurntableSetup& setup, const std::vector<Turntable
                         const TurntableSimulator* sim) {
   const CalibrationOutcome o = calibrate_records(setup, records);
   if (o.failed_channel >= 0) throw InputError("calibrate: " + o.failure());
-  AtomicOutputDir out(a.out);
+  AtomicOutputDir out(a.out, a.force ? ReplacePolicy::force : ReplacePolicy::own_output_only);
   const std::string source = sim ? "simulation, seed " + std::to_string(setup.seed) : "log " + a.log;
   const CalibrationFileInfo info{utc_now_iso8601(), setup.program.name, source,
                                  setup.module.block.nominal.channels[0].rho_b_m.norm()};
@@ -184,7 +186,7 @@ int calibrate_and_write(const TurntableSetup& setup, const std::vector<Turntable
 }  // namespace
 
 const char* calibrate_usage() {
-  return "       hins-sim calibrate --program NAME|FILE --out DIR [--noise-class low|medium|high|board]\n"
+  return "       hins-sim calibrate --program NAME|FILE --out DIR [--force] [--noise-class low|medium|high|board]\n"
          "                          [--seed N] [--duration S] [--set key=value ...]\n"
          "       hins-sim calibrate --log TURNTABLE.csv --program NAME|FILE --out DIR [--set key=value ...]\n"
          "       hins-sim calibrate --observability --program NAME|FILE [--noise-class C] [--duration S] [--set ...]\n"
@@ -209,7 +211,7 @@ int command_calibrate(const std::vector<std::string>& args) {
       const std::string table = format_table1(results);
       std::cout << table;
       if (!a.out.empty()) {
-        AtomicOutputDir out(a.out);
+        AtomicOutputDir out(a.out, a.force ? ReplacePolicy::force : ReplacePolicy::own_output_only);
         std::ofstream f(out.path() / "table1.md");
         f << "Table 1 (seed) beside " << a.runs << " seeded runs per class and program (hins-sim calibrate --table1)\n\n"
           << table;

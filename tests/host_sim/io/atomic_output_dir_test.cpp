@@ -38,10 +38,16 @@ TEST(AtomicOutputDir, WritesIntoATemporarySiblingUntilCommit) {
   EXPECT_EQ(entries(base), (std::vector<std::string>{"run"}));
 }
 
+// A folder as an earlier run left it: the marker and a log.
+void make_previous_output(const fs::path& dir, const std::string& nav) {
+  fs::create_directories(dir);
+  test::write_text(dir / kOutputMarkerName, "earlier run\n");
+  test::write_text(dir / "nav.csv", nav);
+}
+
 TEST(AtomicOutputDir, FailedRunLeavesNoTemporaryFolderAndKeepsTheOldOne) {
   const auto base = test::fresh_dir();
-  fs::create_directory(base / "run");
-  test::write_text(base / "run" / "nav.csv", "old\n");
+  make_previous_output(base / "run", "old\n");
   try {
     AtomicOutputDir out(base / "run");
     test::write_text(out.path() / "nav.csv", "half");
@@ -54,6 +60,7 @@ TEST(AtomicOutputDir, FailedRunLeavesNoTemporaryFolderAndKeepsTheOldOne) {
 
 TEST(AtomicOutputDir, CommitReplacesTheOldFolderWhole) {
   const auto base = test::fresh_dir();
+  make_previous_output(base / "run", "old\n");
   fs::create_directories(base / "run" / "plots");
   test::write_text(base / "run" / "stale.csv", "old\n");
   {
@@ -62,7 +69,7 @@ TEST(AtomicOutputDir, CommitReplacesTheOldFolderWhole) {
     out.commit();
   }
   EXPECT_EQ(entries(base), (std::vector<std::string>{"run"}));
-  EXPECT_EQ(entries(base / "run"), (std::vector<std::string>{"nav.csv"}));
+  EXPECT_EQ(entries(base / "run"), (std::vector<std::string>{kOutputMarkerName, "nav.csv"}));
   EXPECT_EQ(test::read_text(base / "run" / "nav.csv"), "new\n");
 }
 
@@ -94,21 +101,65 @@ TEST(AtomicOutputDir, CommittingTwiceIsAProgrammingError) {
   EXPECT_TRUE(fs::is_directory(out.path()));
 }
 
-TEST(AtomicOutputDir, RefusesToReplaceAFile) {
+// The message of the OutputError that constructing an AtomicOutputDir on dir throws.
+std::string refusal(const fs::path& dir, ReplacePolicy policy = ReplacePolicy::own_output_only) {
+  try {
+    AtomicOutputDir out(dir, policy);
+  } catch (const OutputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(AtomicOutputDir, RefusesToReplaceAFileBeforeWritingAnything) {
   const auto base = test::fresh_dir();
   test::write_text(base / "run", "not a folder");
-  {
-    AtomicOutputDir out(base / "run");
-    try {
-      out.commit();
-      FAIL() << "no error";
-    } catch (const OutputError& e) {
-      EXPECT_EQ(std::string(e.what()),
-                (base / "run").string() + ": exists and is not a folder; not replacing it");
-    }
-  }
+  EXPECT_EQ(refusal(base / "run"), (base / "run").string() + ": exists and is not a folder; not replacing it");
+  EXPECT_EQ(refusal(base / "run", ReplacePolicy::force),
+            (base / "run").string() + ": exists and is not a folder; not replacing it");
   EXPECT_EQ(entries(base), (std::vector<std::string>{"run"}));
   EXPECT_EQ(test::read_text(base / "run"), "not a folder");
+}
+
+// The bug of issue 23: a folder holding a user's own file was replaced and the file lost.
+TEST(AtomicOutputDir, RefusesToReplaceAFolderItDidNotWrite) {
+  const auto base = test::fresh_dir();
+  fs::create_directory(base / "thesis");
+  test::write_text(base / "thesis" / "thesis.tex", "\\documentclass{book}\n");
+  EXPECT_EQ(refusal(base / "thesis"), (base / "thesis").string() + ": exists and was not written by hins-sim (no " +
+                                          kOutputMarkerName +
+                                          " in it); not replacing it: choose another folder, or add --force to "
+                                          "replace it whole");
+  EXPECT_EQ(entries(base), (std::vector<std::string>{"thesis"}));
+  EXPECT_EQ(entries(base / "thesis"), (std::vector<std::string>{"thesis.tex"}));
+}
+
+TEST(AtomicOutputDir, RefusesAtCommitAFolderThatAppearedDuringTheRun) {
+  const auto base = test::fresh_dir();
+  AtomicOutputDir out(base / "run");
+  fs::create_directory(base / "run");
+  test::write_text(base / "run" / "notes.txt", "mine\n");
+  EXPECT_THROW(out.commit(), OutputError);
+  EXPECT_EQ(test::read_text(base / "run" / "notes.txt"), "mine\n");
+}
+
+TEST(AtomicOutputDir, ReplacesAnEmptyFolder) {
+  const auto base = test::fresh_dir();
+  fs::create_directory(base / "run");
+  AtomicOutputDir out(base / "run");
+  test::write_text(out.path() / "nav.csv", "new\n");
+  out.commit();
+  EXPECT_EQ(test::read_text(base / "run" / "nav.csv"), "new\n");
+}
+
+TEST(AtomicOutputDir, ForceReplacesAForeignFolderWhole) {
+  const auto base = test::fresh_dir();
+  fs::create_directory(base / "run");
+  test::write_text(base / "run" / "notes.txt", "mine\n");
+  AtomicOutputDir out(base / "run", ReplacePolicy::force);
+  out.commit();
+  EXPECT_EQ(entries(base / "run"), (std::vector<std::string>{kOutputMarkerName}));
+  EXPECT_EQ(entries(base), (std::vector<std::string>{"run"}));
 }
 
 }  // namespace

@@ -75,7 +75,8 @@ TEST(BadInput, MissingScenarioIsNamed) {
 
 TEST(BadInput, FailedRunLeavesAnExistingOutputFolderIntact) {
   const fs::path d = scratch("keep");
-  fs::create_directories(d / "out");
+  fs::create_directories(d / "out");  // an earlier run's output, which a good run would replace
+  write(d / "out" / ".hins-output", "earlier run\n");
   write(d / "out" / "marker.txt", "old");
   write(d / "s.toml", kMinimal + "[firmware]\nbogus = 1\n");
   EXPECT_NE(run_error((d / "s.toml").string(), d / "out"), "(no error)");

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -29,12 +30,13 @@ fs::path scratch(const std::string& name) {
 
 // Returns the run's directory; name: its scratch directory, unique per test.
 fs::path expect_replay_identical(const std::string& scenario, const std::vector<std::string>& sets,
-                                 const std::string& name) {
+                                 const std::string& name, std::optional<std::uint64_t> seed = std::nullopt) {
   const fs::path dir = scratch(name);
   hins::sim::RunArgs run;
   run.scenario = scenario;
   run.out = (dir / "run").string();
   run.sets = sets;
+  run.seed = seed;
   run.plots = false;
   EXPECT_EQ(hins::sim::command_run(run), 0);
 
@@ -45,6 +47,7 @@ fs::path expect_replay_identical(const std::string& scenario, const std::vector<
   rep.truth = (dir / "run" / "truth.csv").string();
   rep.config = scenario;
   rep.sets = sets;
+  rep.seed = seed;
   rep.out = (dir / "replay").string();
   EXPECT_EQ(hins::sim::command_replay(rep), 0);
 
@@ -57,6 +60,35 @@ fs::path expect_replay_identical(const std::string& scenario, const std::vector<
   const std::string nav = slurp(dir / "run" / "nav_autonomous.csv");
   EXPECT_GT(std::count(nav.begin(), nav.end(), '\n'), 3000);
   return dir / "run";
+}
+
+// Every scenario shipped in host_sim/scenarios, shortened: aircraft-2h draws a launcher-survey
+// error from its seed, which the replay must draw too (issue 23: it navigated without it, and
+// its nav files differed from the second line).
+class EveryScenario : public ::testing::TestWithParam<std::string> {};
+
+std::vector<std::string> shipped_scenarios() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(fs::path(HINS_SOURCE_DIR) / "host_sim" / "scenarios"))
+    if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST_P(EveryScenario, ReplaysByteIdentical) {
+  expect_replay_identical(GetParam(), {"scenario.duration_s=40"}, "every_" + GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, EveryScenario, ::testing::ValuesIn(shipped_scenarios()),
+                         [](const ::testing::TestParamInfo<std::string>& i) {
+                           std::string n = i.param;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+TEST(RecordReplay, RunSeedGivenToReplayReproducesTheSurveyedRun) {
+  // run --seed 7 draws another survey error than the scenario's seed 1; replay --seed 7 the same.
+  expect_replay_identical("aircraft-2h", {"scenario.duration_s=40"}, "aircraft_seed7", 7);
 }
 
 TEST(RecordReplay, RollCorrectionsReplayByteIdentical) {

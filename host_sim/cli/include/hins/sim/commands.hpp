@@ -18,12 +18,17 @@ struct RunArgs {
   std::vector<std::string> sets;
   std::optional<std::uint64_t> seed;
   bool plots = true;
+  bool force = false;  // --force: replace DIR even if hins-sim did not write it
 };
 
 struct ReplayArgs {
   std::string sensors, config, out;
   std::optional<std::string> gnss, alt, truth;
   std::vector<std::string> sets;
+  // The recorded run's seed (run --seed N); the scenario's seed if absent. It draws the same
+  // launcher-survey error the run navigated with, so that the replay reproduces the run.
+  std::optional<std::uint64_t> seed;
+  bool force = false;
 };
 
 RunArgs parse_run_args(const std::vector<std::string>& args);

@@ -3,6 +3,9 @@
 //  - seed-ideal, the whole 930 s on exact samples: position < 1 m, attitude < 0.001 deg;
 //  - the independent 120 s reference flight replayed through `hins-sim replay`: < 0.1 m, < 1e-4 deg;
 //  - seed-standard: the roll error grows at x-gyro scale factor x spin rate (within 10 %).
+// Beside each target, a regression bound near what is measured today (Release build, x86-64,
+// 3dfe323; the test prints the values): within 10x of it for errors that are round-off, a few
+// percent for physical ratios. A regression far below the target still fails.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -59,9 +62,13 @@ TEST(SeedFlightAccuracy, SeedIdealWholeFlightOnExactSamples) {
   const auto& c = s["channels"]["autonomous"];
   std::cout << "seed-ideal: final position error " << c["pos_err_final_m"] << " m, final attitude error "
             << final_attitude_error_deg(out) << " deg\n";
-  EXPECT_LT(c["pos_err_final_m"].get<double>(), 1.0);
-  EXPECT_LT(final_attitude_error_deg(out), 1e-3);
-  EXPECT_LT(c["roll_err_max_deg"].get<double>(), 1e-3);
+  EXPECT_LT(c["pos_err_final_m"].get<double>(), 1.0);  // target
+  EXPECT_LT(final_attitude_error_deg(out), 1e-3);        // target
+  EXPECT_LT(c["roll_err_max_deg"].get<double>(), 1e-3);  // target
+  // Measured: 0.0218 m, 1.27e-8 deg, max roll 5.49e-9 deg.
+  EXPECT_LT(c["pos_err_final_m"].get<double>(), 0.22);
+  EXPECT_LT(final_attitude_error_deg(out), 1.3e-7);
+  EXPECT_LT(c["roll_err_max_deg"].get<double>(), 5.5e-8);
   EXPECT_EQ(s["heap_allocations_in_loop"], 0);
 }
 
@@ -80,8 +87,11 @@ TEST(SeedFlightAccuracy, IndependentReferenceFlightReplayed) {
   const auto& c = s["channels"]["autonomous"];
   std::cout << "independent flight: final position error " << c["pos_err_final_m"] << " m, final attitude error "
             << final_attitude_error_deg(out) << " deg\n";
-  EXPECT_LT(c["pos_err_final_m"].get<double>(), 0.1);
-  EXPECT_LT(final_attitude_error_deg(out), 1e-4);
+  EXPECT_LT(c["pos_err_final_m"].get<double>(), 0.1);  // target
+  EXPECT_LT(final_attitude_error_deg(out), 1e-4);       // target
+  // Measured: 1.67e-3 m, 5.91e-9 deg.
+  EXPECT_LT(c["pos_err_final_m"].get<double>(), 0.017);
+  EXPECT_LT(final_attitude_error_deg(out), 6e-8);
 }
 
 TEST(SeedFlightAccuracy, StandardInsRollDivergesAtScaleFactorTimesSpinRate) {
@@ -105,7 +115,9 @@ TEST(SeedFlightAccuracy, StandardInsRollDivergesAtScaleFactorTimesSpinRate) {
   const double expected = 1e-3 * 360.0;
   std::cout << "seed-standard: roll error growth " << rate << " deg/s, scale factor x spin rate " << expected
             << " deg/s, ratio " << rate / expected << "\n";
-  EXPECT_NEAR(rate / expected, 1.0, 0.10);
+  EXPECT_NEAR(rate / expected, 1.0, 0.10);  // target
+  // Measured: 0.99516 (the rest of the growth is the spin-up's share, not noise: fixed seed).
+  EXPECT_NEAR(rate / expected, 0.9952, 0.005);
 }
 
 double final_roll_error_deg(const fs::path& dir) { return std::fabs(last_error_row(dir, "autonomous").at(7)); }
@@ -124,7 +136,11 @@ TEST(SeedFlightAccuracy, AbinsCutsTheAutonomousRollDriftAHundredfold) {
   std::cout << "autonomous roll error at 150 s: with ABINS " << r_abins << " deg, gyros only " << r_gyro
             << " deg, ratio " << r_gyro / r_abins << "; ABINS switches " << s["abins"]["switch_count"]
             << ", time in ABINS " << s["abins"]["time_in_abins_s"] << " s\n";
-  EXPECT_GT(r_gyro / r_abins, 100.0);
+  EXPECT_GT(r_gyro / r_abins, 100.0);  // target
+  // Measured: 0.1829 deg with ABINS, 48.31 deg gyros only (ratio 264); 0.14 deg of the 0.18
+  // accrue on the gyro below the 100 deg/s switch, so the ABINS share is bounded near it.
+  EXPECT_LT(r_abins, 0.25);
+  EXPECT_NEAR(r_gyro, 48.31, 1.0);
   EXPECT_EQ(s["abins"]["switch_count"], 1);  // once, at 100 deg/s during the spin-up; no chatter
   EXPECT_GT(s["abins"]["time_in_abins_s"].get<double>(), 130.0);
   EXPECT_EQ(summary(without)["abins"]["switch_count"], 0);

@@ -56,7 +56,9 @@ TEST(TwoChannelsSeed, BothChannelsAreInTheLogsAndTheSummary) {
   ASSERT_EQ(r.selected.rows.size(), 6000u);
   const nlohmann::json& c = r.summary["channels"];
   EXPECT_LT(c["corrected"]["pos_err_final_m"].get<double>(), 5.0);
-  EXPECT_LT(c["autonomous"]["pos_err_final_m"].get<double>(), 200.0);
+  EXPECT_LT(c["autonomous"]["pos_err_final_m"].get<double>(), 200.0);  // the target
+  // Regression bound: 3.054 m measured (seed 1, 60 s with the 10 s outage, 3dfe323).
+  EXPECT_LT(c["autonomous"]["pos_err_final_m"].get<double>(), 10.0);
   // Fixes valid at 10, 11, ... 59 s but for the ten of the outage.
   EXPECT_EQ(r.summary["fusion"]["position"]["accepted"].get<int>(), 40);
   EXPECT_EQ(r.summary["fusion"]["position"]["rejected"].get<int>(), 0);

@@ -7,3 +7,6 @@ add_test(NAME firmware_builds_for_cortex_m7
           ${CMAKE_CURRENT_BINARY_DIR}/cortex-m7-build)
 set_tests_properties(firmware_builds_for_cortex_m7 PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 1200 LABELS cross)
+
+# tests/target: the Cortex-M7 images run under qemu-system-arm (its own CMakeLists.txt).
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/target ${CMAKE_BINARY_DIR}/tests/target)

@@ -19,6 +19,8 @@ packages=(
   g++-aarch64-linux-gnu g++-arm-linux-gnueabihf
   # cross-built tests run under qemu-user
   qemu-user-static
+  # the Cortex-M7 images run on the emulated mps2-an500 board (tests/target, docs/cortex-m7.md)
+  qemu-system-arm
   # packaging (cpack DEB: dpkg-shlibdeps) and its install test into a fresh Debian root
   dpkg-dev file debootstrap
 )

@@ -1,6 +1,45 @@
 # tests/target: the Cortex-M7 images under qemu-system-arm -M mps2-an500 (docs/cortex-m7.md).
-# Host side: the flight pre-conversion tool; the tests configure and build the cortex-m7
-# preset in a nested folder and run its images.
+# The images come from the nested cortex-m7 build of tests/cross (firmware_builds_for_cortex_m7,
+# the fixture `cortex_m7_images`); the host side here is the flight pre-conversion tool. All
+# tests are labelled `cross` and `target`; the 930 s flight also `long`.
 add_executable(hins-m7-pack-flight pack_recorded_flight.cpp)
 target_include_directories(hins-m7-pack-flight PRIVATE ${PROJECT_SOURCE_DIR}/platform/cortex-m7/mps2-an500/include)
 target_link_libraries(hins-m7-pack-flight PRIVATE hins_sim_runner)
+
+set(_m7 ${CMAKE_BINARY_DIR}/tests/cross/cortex-m7-build)
+set(_replay ${_m7}/platform/cortex-m7/mps2-an500/hins-fw-mps2-an500-replay.elf)
+set(_unit ${_m7}/tests/target/unit/hins-target-unit-tests.elf)
+set(_here ${CMAKE_CURRENT_SOURCE_DIR})
+set(_work ${CMAKE_CURRENT_BINARY_DIR})
+
+# The core's 13 host-free unit suites (60 tests) on the target; exit status = failed tests.
+add_test(NAME target_unit_tests_mps2_an500 COMMAND bash ${_here}/run_qemu.sh ${_unit})
+# Fault -> record -> watchdog reset -> the record read after the reset.
+add_test(NAME target_fault_record_and_watchdog_reset
+  COMMAND bash ${_here}/run_fault_test.sh ${_replay} ${_work}/fault)
+# Flash <= 256 KiB, static RAM <= 128 KiB, no allocator symbol, 100 Hz stack <= 8 KiB (the
+# issue's budgets). Measured (docs/cortex-m7.md): flash 88.9 KiB, RAM 73.0 KiB, stack 6968 B.
+add_test(NAME target_budgets_mps2_an500
+  COMMAND python3 ${_here}/check_budgets.py --elf ${_replay} --objects ${_m7}
+          --root _ZN4hins3app11FirmwareApp9run_cycleERKNS_3hal10TickResultE --caller hins_main
+          --interrupt hins_systick_handler --dispatcher _ZN4hins5sched15CyclicExecutive9run_cycleEm
+          --task-pattern "FirmwareApp[0-9]+task_")
+add_test(NAME target_budgets_unit_image COMMAND python3 ${_here}/check_budgets.py --elf ${_unit} --objects ${_m7})
+
+# The recorded seed flight on the target against the host's replay. Bounds: ten times the
+# differences measured (docs/cortex-m7.md, "Nav agreement"): 60 s: position 8.4e-10 m (the
+# CSV's degrees read back: one ulp of latitude), height 6.8e-13 m, velocity 5.3e-12 m/s,
+# attitude 8.5e-11 deg. The 1 Hz filter update: 467 040 instructions measured, bound 600 000.
+set(_bounds60 [=[{"corrected":{"pos_m":1e-8,"h_m":1e-11,"vel_mps":1e-10,"att_deg":1e-9},"autonomous":{"pos_m":1e-8,"h_m":1e-11,"vel_mps":1e-10,"att_deg":1e-9},"selected":{"pos_m":1e-8,"h_m":1e-11,"vel_mps":1e-10,"att_deg":1e-9}}]=])
+add_test(NAME target_seed_flight_60s
+  COMMAND bash ${_here}/run_seed_flight.sh $<TARGET_FILE:hins-sim> $<TARGET_FILE:hins-m7-pack-flight> ${_m7}
+          ${PROJECT_SOURCE_DIR} ${_work}/seed60 60 ${_bounds60} 600000)
+set(_bounds930 [=[{"corrected":{"pos_m":1e-6,"h_m":1e-6,"vel_mps":1e-7,"att_deg":1e-6},"autonomous":{"pos_m":1e-3,"h_m":1e-4,"vel_mps":1e-5,"att_deg":1e-6},"selected":{"pos_m":1e-6,"h_m":1e-6,"vel_mps":1e-7,"att_deg":1e-6}}]=])
+add_test(NAME target_seed_flight_930s
+  COMMAND bash ${_here}/run_seed_flight.sh $<TARGET_FILE:hins-sim> $<TARGET_FILE:hins-m7-pack-flight> ${_m7}
+          ${PROJECT_SOURCE_DIR} ${_work}/seed930 930 ${_bounds930} 600000)
+
+set_tests_properties(target_unit_tests_mps2_an500 target_fault_record_and_watchdog_reset target_budgets_mps2_an500
+  target_budgets_unit_image target_seed_flight_60s target_seed_flight_930s PROPERTIES
+  FIXTURES_REQUIRED cortex_m7_images SKIP_RETURN_CODE 77 LABELS "cross;target" TIMEOUT 600)
+set_tests_properties(target_seed_flight_930s PROPERTIES LABELS "cross;target;long" TIMEOUT 3600)

@@ -50,15 +50,17 @@ def sizes(elf):
 def symbols(elf):
     funcs = {}  # address (thumb bit cleared) -> name
     defined = set()
+    names = set()  # every function symbol (aliases too: a C1 and a C2 constructor share an address)
     for line in run("arm-none-eabi-nm", "--defined-only", elf).splitlines():
         p = line.split()
         if len(p) != 3:
             continue
         addr, kind, name = int(p[0], 16), p[1], p[2]
         defined.add(name)
-        if kind in "Tt":
+        if kind in "TtWw":
             funcs.setdefault(addr & ~1, name)
-    return funcs, defined
+            names.add(name)
+    return funcs, defined, names
 
 
 def disassembly(elf):
@@ -100,6 +102,11 @@ def disassembly(elf):
     return frames, calls
 
 
+def ci_name(title):
+    # Inline and comdat functions are titled "SOURCE_FILE:symbol" in the .ci files.
+    return re.sub(r"^.*?\.(cpp|cc|c|hpp|h):", "", title)
+
+
 def callgraph_info(objdir):
     frames, calls = {}, {}
     for path in glob.glob(os.path.join(objdir, "**", "*.ci"), recursive=True):
@@ -108,11 +115,12 @@ def callgraph_info(objdir):
             if m:
                 f = re.search(r"\\n(\d+) bytes \(static\)", m.group(2))
                 if f:
-                    frames[m.group(1)] = max(frames.get(m.group(1), 0), int(f.group(1)))
+                    n = ci_name(m.group(1))
+                    frames[n] = max(frames.get(n, 0), int(f.group(1)))
                 continue
             m = re.match(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"', line)
             if m:
-                calls.setdefault(m.group(1), set()).add(m.group(2))
+                calls.setdefault(ci_name(m.group(1)), set()).add(ci_name(m.group(2)))
     return frames, calls
 
 
@@ -155,7 +163,7 @@ def main():
     if ram > a.ram_max:
         failures.append(f"static RAM {ram} B exceeds {a.ram_max} B")
 
-    funcs, defined = symbols(a.elf)
+    funcs, defined, names = symbols(a.elf)
     bad = sorted(s for s in defined if FORBIDDEN.match(s))
     print(f"allocator / C++ runtime symbols: {', '.join(bad) if bad else 'none'}")
     if bad:
@@ -164,7 +172,7 @@ def main():
     if a.root:
         ci_frames, ci_calls = callgraph_info(a.objects)
         dis_frames, dis_calls = disassembly(a.elf)
-        in_image = set(funcs.values())
+        in_image = names
         frame = lambda f: ci_frames[f] if f in ci_frames else dis_frames.get(f, 0)
         def callees(f):
             c = ci_calls.get(f) if f in ci_frames else dis_calls.get(f, set())

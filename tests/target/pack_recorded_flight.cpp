@@ -4,15 +4,17 @@
 // and writes the firmware configuration and every cycle's inputs as the runner would inject
 // them, so the target navigates the same inputs as the host replay.
 //   hins-m7-pack-flight --sensors FILE [--gnss FILE] [--alt FILE] --config SCENARIO
-//                       [--set key=value ...] --out FLIGHT_FILE
+//                       [--set key=value ...] [--seed N] --out FLIGHT_FILE
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "hins/m7/recorded_flight_format.hpp"
+#include "hins/sim/alignment_survey.hpp"
 #include "hins/sim/recorded_flight.hpp"
 #include "hins/sim/scenario.hpp"
 
@@ -20,6 +22,7 @@ int main(int argc, char** argv) {
   using namespace hins;
   std::string sensors, gnss, alt, config, out;
   std::vector<std::string> sets;
+  std::optional<std::uint64_t> seed;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string o = argv[i], v = argv[i + 1];
     if (o == "--sensors") sensors = v;
@@ -28,6 +31,7 @@ int main(int argc, char** argv) {
     else if (o == "--config") config = v;
     else if (o == "--set") sets.push_back(v);
     else if (o == "--out") out = v;
+    else if (o == "--seed") seed = std::stoull(v);
     else {
       std::cerr << "hins-m7-pack-flight: unknown argument " << o << "\n";
       return 2;
@@ -35,11 +39,15 @@ int main(int argc, char** argv) {
   }
   if (sensors.empty() || config.empty() || out.empty()) {
     std::cerr << "usage: hins-m7-pack-flight --sensors FILE [--gnss FILE] [--alt FILE] --config SCENARIO"
-                 " [--set key=value ...] --out FILE\n";
+                 " [--set key=value ...] [--seed N] --out FILE\n";
     return 2;
   }
   try {
-    const sim::Scenario s = sim::load_scenario(config, sets);
+    sim::Scenario s = sim::load_scenario(config, sets);
+    if (seed) s.seed = *seed;
+    // As command_replay: the run navigated with the launcher survey its scenario and seed draw.
+    const app::FirmwareConfig firmware =
+        sim::surveyed_firmware_config(s.firmware, sim::draw_alignment_survey_error(s.alignment_survey, s.seed));
     sim::RecordingFiles files{sensors, std::nullopt, std::nullopt, std::nullopt};
     if (!gnss.empty()) files.gnss = gnss;
     if (!alt.empty()) files.alt = alt;
@@ -79,13 +87,13 @@ int main(int argc, char** argv) {
     h.cycles = records.size();
     std::ofstream f(out, std::ios::binary | std::ios::trunc);
     f.write(reinterpret_cast<const char*>(&h), sizeof h);
-    f.write(reinterpret_cast<const char*>(&s.firmware), sizeof s.firmware);
+    f.write(reinterpret_cast<const char*>(&firmware), sizeof firmware);
     f.write(reinterpret_cast<const char*>(records.data()), static_cast<std::streamsize>(records.size() * sizeof(m7::CycleRecord)));
     if (!f) {
       std::cerr << "hins-m7-pack-flight: cannot write " << out << "\n";
       return 2;
     }
-    std::cout << "hins-m7-pack-flight: " << records.size() << " cycles, " << sizeof h + sizeof s.firmware + records.size() * sizeof(m7::CycleRecord)
+    std::cout << "hins-m7-pack-flight: " << records.size() << " cycles, " << sizeof h + sizeof firmware + records.size() * sizeof(m7::CycleRecord)
               << " bytes -> " << out << "\n";
   } catch (const std::exception& e) {
     std::cerr << "hins-m7-pack-flight: " << e.what() << "\n";

@@ -28,7 +28,7 @@ function(hins_add_benchmark name)
   target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark benchmark::benchmark_main)
 endfunction()
 
-foreach(part support sched nav sensing abins roll fusion modes calib telemetry app drivers host_sim integration cross)
+foreach(part support sched nav sensing abins roll fusion modes calib telemetry app drivers host_sim platform integration cross)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -45,6 +45,11 @@ ConfigCheck FirmwareApp::init() {
     return {false, "telemetry schedule", "a schedule within the bus-load budget"};
   const abins::AbinsCheck a = rate_switch_.init(cfg_.abins);
   if (!a.ok()) return {false, "abins.geometry", abins::to_string(a.rule)};
+  // Honest health: what flies is computed from what was given, never assumed.
+  const abins::CalibrationState cal = rate_switch_.calibration_intake().state;
+  calibration_rejected_ = loaded_.calibration_file_rejected || cal == abins::CalibrationState::rejected;
+  calibration_ok_ = cal == abins::CalibrationState::calibrated || !cfg_.require_calibration;
+  calib_checksum_ = cal == abins::CalibrationState::calibrated ? cfg_.abins.module_calibration.crc : 0;
   alignment_.reset();
   roll_.reset();
   autonomous_mode_ = ChannelMode::align;
@@ -159,6 +164,7 @@ void FirmwareApp::update_modes() {
   modes::FlightModeInputs in;
   in.t_us = cycle_end_us_;
   in.bit = bit_;
+  in.bit.calibration_ok = bit_.calibration_ok && calibration_ok_;
   in.imu_sample = have_sample_;
   if (have_sample_) in.f_b_mps2 = sample_.acc_mps2;
   in.alignment_done = is_navigating(autonomous_mode_);
@@ -351,9 +357,12 @@ void FirmwareApp::telemetry() {
   for (std::size_t i = 0; i < scheduler_.size(); ++i) task_overruns += scheduler_.task_stats(i).overruns;
   in.scheduler.task_overruns = task_overruns;
   in.scheduler.missed_ticks = cs.missed_ticks;
-  in.identity.version_major = 0;
-  in.identity.version_minor = 1;
-  in.identity.version_patch = 0;
+  in.calibration_rejected = calibration_rejected_;
+  in.identity.version_major = HINS_VERSION_MAJOR;
+  in.identity.version_minor = HINS_VERSION_MINOR;
+  in.identity.version_patch = HINS_VERSION_PATCH;
+  in.identity.config_checksum = loaded_.config_checksum;
+  in.identity.calib_checksum = calib_checksum_;
   telemetry_.send_due(in);
   // Ground commands are judged on the in_flight the MODE frame reports; set_mode is refused as
   // unsupported (forcing an attitude source would outlast the ground and override the switch).

@@ -102,6 +102,8 @@ constexpr SignalSpec kHealth[] = {
     count("can_rx_errors", 41, 8, "CAN receive error counter (REC)"),
     flag("can_bus_off", 49, "the CAN controller is bus-off"),
     flag("can_error_passive", 50, "the CAN controller is error-passive"),
+    flag("calibration_rejected", 51,
+         "a calibration file was given but failed its check (checksum, format, range): nominal values fly"),
 };
 constexpr SignalSpec kSched[] = {
     {"cycle_load", 0, 11, false, 0.1, 0, "%", "last cycle's task time / cycle period (saturates at 204.7)"},

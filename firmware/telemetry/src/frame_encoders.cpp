@@ -78,7 +78,8 @@ std::array<double, kMaxSignals> signal_values(MessageId id, const TelemetryInput
       break;
     case MessageId::health:
       v = {static_cast<double>(in.sample_health), b(in.sample_ok), static_cast<double>(link.can.tx_errors),
-           static_cast<double>(link.can.rx_errors), b(link.can.bus_off), b(link.can.error_passive)};
+           static_cast<double>(link.can.rx_errors), b(link.can.bus_off), b(link.can.error_passive),
+           b(in.calibration_rejected)};
       break;
     case MessageId::sched: {
       const SchedulerLoad& s = in.scheduler;

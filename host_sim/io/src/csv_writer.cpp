@@ -15,6 +15,24 @@ bool breaks_a_field(std::string_view text) {
 
 }  // namespace
 
+void append_csv_header(std::string& line, const std::vector<std::string>& columns) {
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (i) line += ',';
+    line += columns[i];
+  }
+}
+
+void append_csv_row(std::string& line, std::span<const double> values, std::span<const std::string_view> text_columns) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) line += ',';
+    append_number(line, values[i]);
+  }
+  for (std::size_t i = 0; i < text_columns.size(); ++i) {
+    if (i || !values.empty()) line += ',';
+    line += text_columns[i];
+  }
+}
+
 CsvWriter::CsvWriter(const std::filesystem::path& file, std::vector<std::string> columns,
                      std::vector<std::string> comment_lines)
     : file_(file), column_count_(columns.size()) {
@@ -32,7 +50,7 @@ CsvWriter::CsvWriter(const std::filesystem::path& file, std::vector<std::string>
     write_line();
   }
   line_.clear();
-  for (const auto& c : columns) line_ += (line_.empty() ? "" : ",") + c;
+  append_csv_header(line_, columns);
   write_line();
 }
 
@@ -41,10 +59,7 @@ void CsvWriter::row(std::span<const double> values) {
     throw std::invalid_argument(file_.string() + ": row of " + std::to_string(values.size()) +
                                 " values for " + std::to_string(column_count_) + " columns");
   line_.clear();
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i) line_ += ',';
-    append_number(line_, values[i]);
-  }
+  append_csv_row(line_, values);
   write_line();
 }
 
@@ -61,14 +76,7 @@ void CsvWriter::row_with_texts(std::span<const double> values, std::span<const s
     if (breaks_a_field(t))
       throw std::invalid_argument(file_.string() + ": text field '" + std::string(t) + "' holds ',' or a line break");
   line_.clear();
-  for (const double v : values) {
-    append_number(line_, v);
-    line_ += ',';
-  }
-  for (std::size_t i = 0; i < text_columns.size(); ++i) {
-    if (i) line_ += ',';
-    line_ += text_columns[i];
-  }
+  append_csv_row(line_, values, text_columns);
   write_line();
 }
 

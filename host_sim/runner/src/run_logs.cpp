@@ -22,12 +22,9 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 }
 
 void write_nav(CsvWriter& w, const app::ChannelOutput& c, std::int64_t t_us, modes::FlightMode flight_mode) {
-  if (c.mode == app::ChannelMode::off) return;
-  const NavRow r = nav_row(c, t_us);
-  const std::array<double, 10> v{r.t_s, r.lat_deg, r.lon_deg, r.h_m, r.v_ned_mps.x(), r.v_ned_mps.y(),
-                                 r.v_ned_mps.z(), r.roll_deg, r.pitch_deg, r.yaw_deg};
-  const std::array<std::string_view, 2> texts{app::to_string(c.mode), modes::to_string(flight_mode)};
-  w.row_with_texts(v, texts);
+  std::array<double, 10> v{};
+  std::array<std::string_view, 2> texts{};
+  if (nav_log_row(c, t_us, flight_mode, v, texts)) w.row_with_texts(v, texts);
 }
 
 void write_error(CsvWriter& w, const app::ChannelOutput& c, std::int64_t t_us, const NavRow& truth) {
@@ -59,6 +56,43 @@ const std::vector<std::string>& fusion_columns() {
   return c;
 }
 
+std::vector<std::string> sensors_log_columns(bool chip_axes) {
+  return with(chip_axes ? with(columns::sensors(), columns::sensors_chip_axes()) : columns::sensors(),
+              columns::sensors_health());
+}
+
+std::vector<std::string> gnss_log_columns() { return with(columns::gnss(), columns::gnss_optional()); }
+
+std::size_t sensors_log_row(const sensing::CycleSample& s, bool chip_axes, std::array<double, kSensorsLogMaxValues>& v) {
+  std::size_t n = 0;
+  v[n++] = seconds(s.t_us);
+  for (int i = 0; i < 3; ++i) v[n++] = s.gyro_radps[i];
+  for (int i = 0; i < 3; ++i) v[n++] = s.acc_mps2[i];
+  for (double a : s.a_mps2) v[n++] = a;
+  if (chip_axes)
+    for (double b : s.b_mps2) v[n++] = b;
+  v[n++] = s.health;  // a uint32 is exact in a double, and so is its text
+  v[n++] = s.saturated;
+  return n;
+}
+
+std::array<double, 12> gnss_log_row(const sensing::GnssFix& f) {
+  return {seconds(f.t_us), f.lat_rad * kRadToDeg, f.lon_rad * kRadToDeg, f.h_m, f.v_ned_mps.x(), f.v_ned_mps.y(),
+          f.v_ned_mps.z(), f.pos_std_m, f.vel_std_mps, seconds(f.t_rx_us), f.lat_rad, f.lon_rad};
+}
+
+std::array<double, 3> alt_log_row(const sensing::AltSample& a) { return {seconds(a.t_us), a.h_m, a.std_m}; }
+
+bool nav_log_row(const app::ChannelOutput& c, std::int64_t t_us, modes::FlightMode flight_mode,
+                 std::array<double, 10>& values, std::array<std::string_view, 2>& texts) {
+  if (c.mode == app::ChannelMode::off) return false;
+  const NavRow r = nav_row(c, t_us);
+  values = {r.t_s, r.lat_deg, r.lon_deg, r.h_m, r.v_ned_mps.x(), r.v_ned_mps.y(),
+            r.v_ned_mps.z(), r.roll_deg, r.pitch_deg, r.yaw_deg};
+  texts = {app::to_string(c.mode), modes::to_string(flight_mode)};
+  return true;
+}
+
 NavRow nav_row(const app::ChannelOutput& c, std::int64_t t_us) {
   NavRow r;
   r.t_s = seconds(t_us);
@@ -87,41 +121,27 @@ RunLogs::RunLogs(const std::filesystem::path& dir, bool record_inputs, bool chip
   roll_ << "t_extremum,t_applied,channel,kind,roll_before_deg,roll_after_deg,innovation_deg,accepted,reason,std_deg,"
            "amplitude_mps2\n";
   if (!record_inputs) return;
-  sensors_.emplace(dir / "sensors.csv",
-                   with(chip_axes ? with(columns::sensors(), columns::sensors_chip_axes()) : columns::sensors(),
-                        columns::sensors_health()));
-  gnss_.emplace(dir / "gnss.csv", with(columns::gnss(), columns::gnss_optional()));
+  sensors_.emplace(dir / "sensors.csv", sensors_log_columns(chip_axes));
+  gnss_.emplace(dir / "gnss.csv", gnss_log_columns());
   alt_.emplace(dir / "alt.csv", columns::alt());
   truth_.emplace(dir / "truth.csv", columns::truth());
 }
 
 void RunLogs::sample(const sensing::CycleSample& s) {
   if (!sensors_) return;
-  std::array<double, 9 + sensing::kRedundantChannels + sensing::kChipAxes> v{};
-  std::size_t n = 0;
-  v[n++] = seconds(s.t_us);
-  for (int i = 0; i < 3; ++i) v[n++] = s.gyro_radps[i];
-  for (int i = 0; i < 3; ++i) v[n++] = s.acc_mps2[i];
-  for (double a : s.a_mps2) v[n++] = a;
-  if (chip_axes_)
-    for (double b : s.b_mps2) v[n++] = b;
-  v[n++] = s.health;  // a uint32 is exact in a double, and so is its text
-  v[n++] = s.saturated;
+  std::array<double, kSensorsLogMaxValues> v{};
+  const std::size_t n = sensors_log_row(s, chip_axes_, v);
   sensors_->row(std::span<const double>(v.data(), n));
 }
 
 void RunLogs::gnss(const sensing::GnssFix& f) {
   if (!gnss_) return;
-  const std::array<double, 12> v{seconds(f.t_us), f.lat_rad * kRadToDeg, f.lon_rad * kRadToDeg, f.h_m,
-                                 f.v_ned_mps.x(), f.v_ned_mps.y(), f.v_ned_mps.z(), f.pos_std_m,
-                                 f.vel_std_mps, seconds(f.t_rx_us), f.lat_rad, f.lon_rad};
-  gnss_->row(v);
+  gnss_->row(gnss_log_row(f));
 }
 
 void RunLogs::alt(const sensing::AltSample& a) {
   if (!alt_) return;
-  const std::array<double, 3> v{seconds(a.t_us), a.h_m, a.std_m};
-  alt_->row(v);
+  alt_->row(alt_log_row(a));
 }
 
 void RunLogs::truth(const NavRow& r) {

@@ -18,13 +18,26 @@ class BoardFirmware {
   BoardFirmware(const FirmwareConfig& cfg, const Bus& bus, const drivers::reference_board::Config& board,
                 const hal::MonotonicClock& sched_clock, sensing::GnssFixSource* gnss,
                 sensing::AltSource* altimeter, sched::TaskObserver* observer, hal::CanBus* can)
-      : board_(bus, board), app_(cfg, FirmwarePorts{sched_clock, board_, gnss, altimeter, observer, can}) {}
+      : bus_clock_(*bus.clock),
+        sched_clock_(sched_clock),
+        board_(bus, board),
+        app_(cfg, FirmwarePorts{sched_clock, board_, gnss, altimeter, observer, can}) {}
 
   // Power-up: chip IDs, resets, self-tests, FIFO start; the result is the firmware's built-in
   // test (a chip that failed before its self-test failed its identity or start-up checks).
-  const drivers::ReferenceBoardSampleSource::StartReport& start_sensors(bool run_self_tests) {
+  // clocks_ok is computed: the platform's own verdict on its time sources (platform_clocks_ok:
+  // on Linux the clock's resolution and the edge timestamps' clock), and both firmware clocks
+  // seen running forwards across the chips' start-up, which waits on the sample clock for
+  // milliseconds. calibration_ok is the firmware's (FirmwareApp::init()).
+  const drivers::ReferenceBoardSampleSource::StartReport& start_sensors(bool run_self_tests,
+                                                                        bool platform_clocks_ok = true) {
+    const hal::TimeUs bus0 = bus_clock_.now_us();
+    const hal::TimeUs sched0 = sched_clock_.now_us();
     const auto& report = board_.start(run_self_tests);
+    const hal::TimeUs bus1 = bus_clock_.now_us();
+    const hal::TimeUs sched1 = sched_clock_.now_us();
     modes::BuiltInTestResult bit = modes::all_tests_passed();
+    bit.clocks_ok = platform_clocks_ok && bus1 > bus0 && sched1 >= sched0;
     for (const auto& c : report.chips) {
       if (c.ok) continue;
       const bool imu = std::string_view(c.part) == "ICM-42688-P";  // else an ADXL355/357
@@ -39,6 +52,8 @@ class BoardFirmware {
   const drivers::ReferenceBoardSampleSource& board() const { return board_; }
 
  private:
+  const hal::MonotonicClock& bus_clock_;
+  const hal::MonotonicClock& sched_clock_;
   drivers::ReferenceBoardSampleSource board_;
   FirmwareApp app_;
 };

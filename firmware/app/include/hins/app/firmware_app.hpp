@@ -36,6 +36,15 @@ struct FirmwarePorts {
   hal::CanBus* can = nullptr;               // telemetry bus; none: frames are not sent
 };
 
+// What the platform loaded before init(), for telemetry's identity and health: the checksum
+// of its configuration files (CRC-32 of their text), and whether a calibration file it was
+// given failed before reaching the firmware (unreadable, or its text checksum wrong), so that
+// the nominal values fly.
+struct LoadedFiles {
+  std::uint32_t config_checksum = 0;
+  bool calibration_file_rejected = false;
+};
+
 // Counters of what arrived through the ports (health, telemetry, summary).
 struct InputCounters {
   std::uint32_t samples = 0;
@@ -63,7 +72,18 @@ class FirmwareApp {
   // The power-up built-in test as the platform ran it (chip IDs, self-tests, calibration file):
   // the flight-mode machine leaves `bit` on it. A platform without chips of its own (the SI seam
   // in simulation) reports every test passed.
+  // calibration_ok is the platform's verdict AND the firmware's own: init() computes whether
+  // the calibration the configuration asks for is the one that flies (require_calibration).
   void report_built_in_test(const modes::BuiltInTestResult& bit) { bit_ = bit; }
+  // Before init().
+  void report_loaded_files(const LoadedFiles& files) { loaded_ = files; }
+  // After init(): a calibration was given and rejected (file or struct check); nominal values fly.
+  bool calibration_rejected() const { return calibration_rejected_; }
+  // After init(): the built-in test's calibration verdict as the firmware computed it.
+  bool calibration_ok() const { return calibration_ok_; }
+  // After init(): the checksums telemetry reports (HINS_CHECKSUMS).
+  std::uint32_t config_checksum() const { return loaded_.config_checksum; }
+  std::uint32_t calib_checksum() const { return calib_checksum_; }
 
   // One 100 Hz cycle, released by the tick: runs the task table.
   void run_cycle(const hal::TickResult& tick);
@@ -134,6 +154,10 @@ class FirmwareApp {
   std::int64_t last_fix_used_us_ = -1;
 
   modes::BuiltInTestResult bit_;
+  LoadedFiles loaded_;
+  bool calibration_rejected_ = false;
+  bool calibration_ok_ = false;
+  std::uint32_t calib_checksum_ = 0;
   modes::FlightModeMachine modes_;
 
   nav::Strapdown autonomous_;

@@ -47,6 +47,10 @@ struct FirmwareConfig {
   // Roll correction of the autonomous channel from the lateral accelerometers' extrema
   // (docs/roll-correction.md). Off unless configured: the standard INS has none.
   roll::RollCorrectionConfig roll = roll_correction_off();
+  // The built-in test fails (bit_calibration) unless a module calibration was accepted; false: a
+  // missing or rejected calibration flies the nominal values, with calibration_rejected in
+  // telemetry when one was given.
+  bool require_calibration = false;
 
   static roll::RollCorrectionConfig roll_correction_off() {
     roll::RollCorrectionConfig c;

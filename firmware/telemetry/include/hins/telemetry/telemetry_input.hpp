@@ -102,6 +102,7 @@ struct TelemetryInput {
   std::uint32_t unhealthy_samples = 0;
   std::uint32_t saturated_recent = 0;   // sensing::saturated_channels OR-ed over the last 10 cycles
   std::uint32_t saturated_samples = 0;  // cycles whose sample had a saturated channel
+  bool calibration_rejected = false;    // a calibration was given but failed its check: nominal values fly
   SchedulerLoad scheduler;
   FirmwareIdentity identity;
 

@@ -29,6 +29,14 @@ const std::vector<std::string>& truth();             // t, lat_deg..yaw_deg
 const std::vector<std::string>& nav();               // truth() + the text column mode
 }  // namespace columns
 
+// The text of one header or row, without the line break: the one formatting of every hins CSV
+// line, used by CsvWriter and by writers that manage their own file (the board's flight
+// recorder). Numbers in round-trip text; texts are appended after the values as given (the
+// caller keeps ',' and line breaks out of them).
+void append_csv_header(std::string& line, const std::vector<std::string>& columns);
+void append_csv_row(std::string& line, std::span<const double> values,
+                    std::span<const std::string_view> text_columns = {});
+
 // Writes one log: '# ' comment lines, the header, then one row per call, every number in
 // round-trip text (number_text.hpp). Non-finite values are written as nan/inf (a diverged
 // estimate is still worth seeing) although read_csv refuses them as input.

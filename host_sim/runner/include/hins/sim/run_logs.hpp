@@ -27,6 +27,22 @@ const std::vector<std::string>& error_columns();
 // Columns of fusion.csv (docs/file-formats.md).
 const std::vector<std::string>& fusion_columns();
 
+// The rows of the input and nav logs as values: RunLogs writes them, and so does the board's
+// flight recorder (platform/linux), so a board's recording is what `replay` reads.
+inline constexpr std::size_t kSensorsLogMaxValues = 7 + sensing::kRedundantChannels + sensing::kChipAxes + 2;
+// sensors.csv's header: columns::sensors(), b1..b18 when chip_axes, then health and saturated.
+std::vector<std::string> sensors_log_columns(bool chip_axes);
+// gnss.csv's header: columns::gnss() and columns::gnss_optional() (t_rx and the exact radians).
+std::vector<std::string> gnss_log_columns();
+// Fills v with one sensors.csv row; returns the number of values.
+std::size_t sensors_log_row(const sensing::CycleSample& s, bool chip_axes, std::array<double, kSensorsLogMaxValues>& v);
+std::array<double, 12> gnss_log_row(const sensing::GnssFix& f);
+std::array<double, 3> alt_log_row(const sensing::AltSample& a);
+// One nav_<channel>.csv row (values, then the texts mode and flight_mode); false when the channel
+// is off (no row).
+bool nav_log_row(const app::ChannelOutput& c, std::int64_t t_us, modes::FlightMode flight_mode,
+                 std::array<double, 10>& values, std::array<std::string_view, 2>& texts);
+
 class RunLogs {
  public:
   // record_inputs: also write sensors.csv, gnss.csv, alt.csv, truth.csv.

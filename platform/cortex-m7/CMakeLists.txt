@@ -9,8 +9,10 @@
 # image that reaches an allocator).
 find_program(HINS_ARM_SIZE arm-none-eabi-size REQUIRED)
 
-add_library(hins_m7_common STATIC common/src/startup.cpp common/src/runtime.cpp common/src/semihosting.cpp)
+add_library(hins_m7_common STATIC common/src/startup.cpp common/src/runtime.cpp common/src/semihosting.cpp
+  common/src/systick_tick.cpp)
 target_include_directories(hins_m7_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
+target_link_libraries(hins_m7_common PUBLIC hins_hal)
 hins_core_target(hins_m7_common)
 
 # hins_m7_image(NAME BOARD lib SOURCES ... LIBS ... LINKER_SCRIPT file): NAME.elf, NAME.bin,
@@ -32,6 +34,7 @@ function(hins_m7_image name)
 endfunction()
 
 add_subdirectory(mps2-an500)
+add_subdirectory(stm32h743)
 
 # The target test images (tests/target/unit: the core's unit suites on the target).
 if(EXISTS ${PROJECT_SOURCE_DIR}/tests/target/unit/CMakeLists.txt)

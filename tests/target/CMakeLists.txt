@@ -18,28 +18,42 @@ add_test(NAME target_unit_tests_mps2_an500 COMMAND bash ${_here}/run_qemu.sh ${_
 add_test(NAME target_fault_record_and_watchdog_reset
   COMMAND bash ${_here}/run_fault_test.sh ${_replay} ${_work}/fault)
 # Flash <= 256 KiB, static RAM <= 128 KiB, no allocator symbol, 100 Hz stack <= 8 KiB (the
-# issue's budgets). Measured (docs/cortex-m7.md): flash 88.9 KiB, RAM 73.0 KiB, stack 6968 B.
+# issue's budgets). Measured (docs/cortex-m7.md): flash 88.9 KiB, RAM 73.0 KiB, stack 6976 B.
 add_test(NAME target_budgets_mps2_an500
   COMMAND python3 ${_here}/check_budgets.py --elf ${_replay} --objects ${_m7}
           --root _ZN4hins3app11FirmwareApp9run_cycleERKNS_3hal10TickResultE --caller hins_main
           --interrupt hins_systick_handler --dispatcher _ZN4hins5sched15CyclicExecutive9run_cycleEm
           --task-pattern "FirmwareApp[0-9]+task_")
 add_test(NAME target_budgets_unit_image COMMAND python3 ${_here}/check_budgets.py --elf ${_unit} --objects ${_m7})
+# The stm32h743 image (not run anywhere): measured flash 117.5 KiB, RAM 100.2 KiB (DTCM), stack 6992 B.
+add_test(NAME target_budgets_stm32h743
+  COMMAND python3 ${_here}/check_budgets.py --elf ${_m7}/platform/cortex-m7/stm32h743/hins-fw-stm32h743.elf --objects ${_m7}
+          --root _ZN4hins3app11FirmwareApp9run_cycleERKNS_3hal10TickResultE --caller hins_main
+          --interrupt hins_systick_handler --interrupt hins_exti0 --interrupt hins_exti9_5
+          --dispatcher _ZN4hins5sched15CyclicExecutive9run_cycleEm --task-pattern "FirmwareApp[0-9]+task_")
 
 # The recorded seed flight on the target against the host's replay. Bounds: ten times the
-# differences measured (docs/cortex-m7.md, "Nav agreement"): 60 s: position 8.4e-10 m (the
-# CSV's degrees read back: one ulp of latitude), height 6.8e-13 m, velocity 5.3e-12 m/s,
-# attitude 8.5e-11 deg. The 1 Hz filter update: 467 040 instructions measured, bound 600 000.
-set(_bounds60 [=[{"corrected":{"pos_m":1e-8,"h_m":1e-11,"vel_mps":1e-10,"att_deg":1e-9},"autonomous":{"pos_m":1e-8,"h_m":1e-11,"vel_mps":1e-10,"att_deg":1e-9},"selected":{"pos_m":1e-8,"h_m":1e-11,"vel_mps":1e-10,"att_deg":1e-9}}]=])
+# largest differences measured over every cycle (docs/cortex-m7.md, "Nav agreement"; the
+# position's 8.4e-10 m is the host CSV's degrees read back, one ulp of latitude). The 1 Hz
+# filter update: 467 040 instructions measured, bound 600 000; the worst cycle: 659 960
+# measured, the issue's bound 1 000 000.
+set(_bounds60 [=[{"corrected":{"pos_m":8.4e-9,"h_m":2.3e-12,"vel_mps":1.2e-12,"att_deg":4.3e-12},"autonomous":{"pos_m":8.4e-9,"h_m":6.8e-12,"vel_mps":5.3e-11,"att_deg":8.5e-10},"selected":{"pos_m":8.4e-9,"h_m":2.3e-12,"vel_mps":1.2e-12,"att_deg":8.5e-10}}]=])
 add_test(NAME target_seed_flight_60s
   COMMAND bash ${_here}/run_seed_flight.sh $<TARGET_FILE:hins-sim> $<TARGET_FILE:hins-m7-pack-flight> ${_m7}
           ${PROJECT_SOURCE_DIR} ${_work}/seed60 60 ${_bounds60} 600000)
-set(_bounds930 [=[{"corrected":{"pos_m":1e-6,"h_m":1e-6,"vel_mps":1e-7,"att_deg":1e-6},"autonomous":{"pos_m":1e-3,"h_m":1e-4,"vel_mps":1e-5,"att_deg":1e-6},"selected":{"pos_m":1e-6,"h_m":1e-6,"vel_mps":1e-7,"att_deg":1e-6}}]=])
+# 930 s measured: corrected 8.4e-10 m / 2.3e-13 m / 1.1e-11 m/s / 4.7e-12 deg, autonomous
+# 1.6e-8 m (at 927 s) / 9.1e-13 m / 5.0e-11 m/s / 8.5e-11 deg, selected as corrected with the
+# autonomous attitude.
+set(_bounds930 [=[{"corrected":{"pos_m":8.4e-9,"h_m":2.3e-12,"vel_mps":1.1e-10,"att_deg":4.7e-11},"autonomous":{"pos_m":1.6e-7,"h_m":9.1e-12,"vel_mps":5.0e-10,"att_deg":8.5e-10},"selected":{"pos_m":8.4e-9,"h_m":2.3e-12,"vel_mps":1.1e-10,"att_deg":8.5e-10}}]=])
 add_test(NAME target_seed_flight_930s
   COMMAND bash ${_here}/run_seed_flight.sh $<TARGET_FILE:hins-sim> $<TARGET_FILE:hins-m7-pack-flight> ${_m7}
           ${PROJECT_SOURCE_DIR} ${_work}/seed930 930 ${_bounds930} 600000)
 
 set_tests_properties(target_unit_tests_mps2_an500 target_fault_record_and_watchdog_reset target_budgets_mps2_an500
-  target_budgets_unit_image target_seed_flight_60s target_seed_flight_930s PROPERTIES
+  target_budgets_unit_image target_budgets_stm32h743 target_seed_flight_60s target_seed_flight_930s PROPERTIES
   FIXTURES_REQUIRED cortex_m7_images SKIP_RETURN_CODE 77 LABELS "cross;target" TIMEOUT 600)
 set_tests_properties(target_seed_flight_930s PROPERTIES LABELS "cross;target;long" TIMEOUT 3600)
+
+# The STM32H743 drivers against their register-level fake, on the host.
+hins_add_test(stm32h743_drivers_test SOURCES stm32h743/stm32h743_drivers_test.cpp LIBS hins_hal)
+target_include_directories(stm32h743_drivers_test PRIVATE ${PROJECT_SOURCE_DIR}/platform/cortex-m7/stm32h743/include)

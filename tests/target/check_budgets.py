@@ -50,7 +50,7 @@ def sizes(elf):
 def symbols(elf):
     funcs = {}  # address (thumb bit cleared) -> name
     defined = set()
-    names = set()  # every function symbol (aliases too: a C1 and a C2 constructor share an address)
+    names = {}  # every function symbol -> its address (aliases too: a C1 and a C2 constructor share one)
     for line in run("arm-none-eabi-nm", "--defined-only", elf).splitlines():
         p = line.split()
         if len(p) != 3:
@@ -59,7 +59,7 @@ def symbols(elf):
         defined.add(name)
         if kind in "TtWw":
             funcs.setdefault(addr & ~1, name)
-            names.add(name)
+            names[name] = addr & ~1
     return funcs, defined, names
 
 
@@ -172,17 +172,25 @@ def main():
     if a.root:
         ci_frames, ci_calls = callgraph_info(a.objects)
         dis_frames, dis_calls = disassembly(a.elf)
-        in_image = names
-        frame = lambda f: ci_frames[f] if f in ci_frames else dis_frames.get(f, 0)
+        in_image = set(names)
+        by_addr = {}
+        for n, ad in names.items():
+            by_addr.setdefault(ad, []).append(n)
+        def disassembled(f):  # objdump labels an address with one of its names
+            for alias in by_addr.get(names.get(f), [f]):
+                if alias in dis_frames:
+                    return alias
+            return f
+        frame = lambda f: ci_frames[f] if f in ci_frames else dis_frames.get(disassembled(f), 0)
         def callees(f):
-            c = ci_calls.get(f) if f in ci_frames else dis_calls.get(f, set())
+            c = ci_calls.get(f) if f in ci_frames else dis_calls.get(disassembled(f), set())
             return {g for g in (c or set()) if g in in_image or g == "__indirect_call"}
         taken = address_taken(a.elf, funcs) - set(a.interrupt)
         tasks = {t for t in taken if a.task_pattern and re.search(a.task_pattern, t)}
         taken_no_tasks = taken - tasks
         print(f"indirect-call targets: {len(taken)} address-taken functions, {len(tasks)} of them tasks "
               f"(called only by {a.dispatcher})")
-        unknown = sorted(f for f in in_image if f not in ci_frames and f not in dis_frames)
+        unknown = sorted(f for f in in_image if f not in ci_frames and disassembled(f) not in dis_frames)
         if unknown:
             print("functions without a frame size (counted 0):", ", ".join(unknown[:10]))
 

@@ -24,7 +24,6 @@ CmsdkUart g_tlm_uart(addr::kUart1);
 Timer0Clock g_clock;
 SysTickTick g_tick;
 CmsdkWatchdog g_watchdog;
-volatile std::uint32_t g_tick_count = 0;
 
 volatile std::uint32_t& r(std::uintptr_t base, std::uintptr_t off) { return reg32(base + off); }
 
@@ -99,24 +98,6 @@ hal::TimeUs Timer0Clock::now_us() const {
   return static_cast<hal::TimeUs>((count() - epoch_) / (kSysclkHz / 1'000'000));
 }
 
-// --- tick ---
-void SysTickTick::start(std::uint32_t period_us) {
-  period_us_ = period_us;
-  reg32(systick::kCsr) = 0;
-  reg32(systick::kRvr) = (kSysclkHz / 1'000'000) * period_us - 1;
-  reg32(systick::kCvr) = 0;
-  served_ = g_tick_count;
-  reg32(systick::kCsr) = systick::kEnable | systick::kTickInt | systick::kClkSourceCpu;
-}
-hal::TickResult SysTickTick::wait_next() {
-  std::uint32_t now;
-  while ((now = g_tick_count) == served_) wait_for_interrupt();
-  const std::uint32_t missed = now - served_ - 1;
-  served_ = now;
-  return {static_cast<hal::TimeUs>(now) * period_us_, missed};
-}
-void SysTickTick::on_interrupt() { g_tick_count = g_tick_count + 1; }
-
 // --- watchdog ---
 hal::Status CmsdkWatchdog::start(std::uint32_t timeout_ms) {
   r(addr::kWatchdog, wdog::kLock) = wdog::kUnlock;
@@ -178,8 +159,6 @@ void board_init() {
 }
 
 }  // namespace hins::m7::mps2
-
-extern "C" void hins_systick_handler() { hins::m7::mps2::SysTickTick::on_interrupt(); }
 
 // The fault was recorded: report it, then let the watchdog reset the system (started here with
 // a short timeout when it was not running; it is never kicked again).

@@ -174,8 +174,8 @@ int hins_main() {
   mps2::log_uart().print_dec(h.cycles);
   mps2::log_uart().print(" cycles\r\n");
 
-  mps2::SysTickTick& tick = mps2::tick();
-  tick.start(g_config.cycle_us);
+  SysTickTick& tick = mps2::tick();
+  (void)tick.start(mps2::kSysclkHz, g_config.cycle_us);
   (void)mps2::watchdog().start(50);  // five cycles
   enable_irq();
   std::size_t buffered = 0;

@@ -11,6 +11,7 @@
 #include "hins/hal/serial.hpp"
 #include "hins/hal/tick.hpp"
 #include "hins/hal/watchdog.hpp"
+#include "hins/m7/systick_tick.hpp"
 
 namespace hins::m7::mps2 {
 
@@ -57,19 +58,6 @@ class Timer0Clock final : public hal::MonotonicClock {
   std::uint64_t epoch_ = 0;
 };
 
-// The 100 Hz tick: SysTick on the processor clock (25 MHz), reload 250000.
-class SysTickTick final : public hal::PeriodicTick {
- public:
-  void start(std::uint32_t period_us);
-  std::uint32_t period_us() const override { return period_us_; }
-  hal::TickResult wait_next() override;  // sleeps (WFI) until the next tick; counts the ones missed
-  static void on_interrupt();
-
- private:
-  std::uint32_t period_us_ = 10000;
-  std::uint32_t served_ = 0;
-};
-
 // The CMSDK APB watchdog: kick() reloads it; unkicked for one timeout it raises NMI (recorded as
 // a fault), for two it resets the system.
 class CmsdkWatchdog final : public hal::Watchdog {
@@ -99,7 +87,7 @@ class SlcanCanBus final : public hal::CanBus {
 CmsdkUart& log_uart();
 CmsdkUart& telemetry_uart();
 Timer0Clock& clock();
-SysTickTick& tick();
+SysTickTick& tick();  // the 100 Hz tick: SysTick on the 25 MHz processor clock, reload 250000
 CmsdkWatchdog& watchdog();
 
 // Clocks, UARTs, the timer; prints the reset cause (the recorded fault, if any) on the log.

@@ -35,9 +35,9 @@ add_library(hins_platform_board STATIC
   src/flight_recorder.cpp)
 target_include_directories(hins_platform_board PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hins_platform_board PUBLIC hins_platform_linux hins_drv_board hins_app hins_calib
-  hins_sim_config hins_sim_io hins_sim_runner Threads::Threads)
+  hins_sim_config hins_sim_io hins_sim_runner hins_sim_allocation_counter Threads::Threads)
 
 add_executable(hins-fw src/hins_fw_main.cpp)
 target_link_libraries(hins-fw PRIVATE hins_platform_board hins_platform_linux hins_app hins_gnss_driver
-  hins_telemetry hins_sim_runner hins_sim_devices hins_sim_turntable)
+  hins_telemetry hins_sim_runner hins_sim_devices hins_sim_turntable hins_sim_allocation_counter)
 install(TARGETS hins-fw RUNTIME DESTINATION bin)

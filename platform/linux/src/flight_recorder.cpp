@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <pthread.h>
+#include <sched.h>
 #include <fstream>
 #include <span>
 #include <stdexcept>
@@ -13,6 +15,7 @@
 #include <unistd.h>
 
 #include "hins/calib/module_calibration.hpp"
+#include "hins/sim/allocation_counter.hpp"
 #include "hins/sim/csv.hpp"
 #include "hins/sim/run_logs.hpp"
 
@@ -181,6 +184,12 @@ RecorderStats FlightRecorder::stats() const {
 }
 
 void FlightRecorder::writer_loop() {
+  // Below the 100 Hz thread whatever the process started with (a unit's CPUSchedulingPolicy=fifo
+  // is inherited by threads): the writer waits on the disk, the loop must not wait on it.
+  sched_param normal{};
+  (void)pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
+  // The writer formats into growing strings: its heap use is not the 100 Hz loop's.
+  const sim::NotCountedScope not_the_loop;
   auto last_commit = std::chrono::steady_clock::now();
   for (;;) {
     bool took = false;

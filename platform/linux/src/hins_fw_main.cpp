@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -34,6 +35,7 @@
 #include "hins/platform/spidev.hpp"
 #include "hins/platform/termios_serial.hpp"
 #include "hins/platform/watchdog.hpp"
+#include "hins/sim/allocation_counter.hpp"
 #include "hins/sim/analytic_motion.hpp"
 #include "hins/sim/calibration_file.hpp"
 #include "hins/sim/input_error.hpp"
@@ -288,30 +290,40 @@ int run(const Args& a) {
   std::fflush(stdout);
 
   platform::LinuxPeriodicTick tick(clock, fw.cycle_us);
-  const platform::LoopStats ls = platform::run_cycle_loop(
-      tick, clock, gate ? &*gate : nullptr, stop, a.cycles, [&](const hal::TickResult& t) {
-        if (sim_board) sim_board->advance_to(t.tick_time_us);
-        app.run_cycle(t);
-        if (!recorder) return;
-        platform::RecordEntry* e = recorder->claim();
-        if (e == nullptr) return;
-        const app::NavOutput& out = app.output();
-        e->has_sample = out.sample_ok;
-        if (out.sample_ok) e->sample = app.sample();
-        e->fix_count = static_cast<std::uint8_t>(app.fix_count());
-        for (std::size_t i = 0; i < app.fix_count() && i < e->fixes.size(); ++i) e->fixes[i] = app.fix(i);
-        e->alt_count = 0;
-        e->nav = out;
-        recorder->commit();
-      });
-
+  // One cycle: the simulated chips catch up (--simulated-board), the firmware runs, the cycle
+  // goes to the recorder's ring. Made before the loop: the std::function holds its captures on
+  // the heap.
+  const std::function<void(const hal::TickResult&)> cycle = [&](const hal::TickResult& t) {
+    if (sim_board) {
+      const sim::NotCountedScope chips_not_firmware;
+      sim_board->advance_to(t.tick_time_us);
+    }
+    app.run_cycle(t);
+    if (!recorder) return;
+    platform::RecordEntry* e = recorder->claim();
+    if (e == nullptr) return;
+    const app::NavOutput& out = app.output();
+    e->has_sample = out.sample_ok;
+    if (out.sample_ok) e->sample = app.sample();
+    e->fix_count = static_cast<std::uint8_t>(app.fix_count());
+    for (std::size_t i = 0; i < app.fix_count() && i < e->fixes.size(); ++i) e->fixes[i] = app.fix(i);
+    e->alt_count = 0;
+    e->nav = out;
+    recorder->commit();
+  };
+  // The loop allocates nothing (the recorder's writer thread is not counted; nor are the
+  // simulated chips behind --simulated-board, as in hins-sim).
+  sim::AllocationCounter::start();
+  const platform::LoopStats ls = platform::run_cycle_loop(tick, clock, gate ? &*gate : nullptr, stop, a.cycles, cycle);
+  const std::uint64_t allocations = sim::AllocationCounter::stop();
   if (sd_wd) sd_wd->notify("STOPPING=1");
   if (recorder) recorder->stop();
   if (dev_wd) dev_wd->close();
   std::printf("hins-fw: stopped after %llu cycles, the last at t = %.3f s: missed ticks %llu (worst wake-up %lld us "
-              "late), worst cycle %lld us, watchdog kicks %llu (withheld %llu)",
+              "late, at t = %.2f s), worst cycle %lld us, watchdog kicks %llu (withheld %llu)",
               static_cast<unsigned long long>(ls.cycles), static_cast<double>(ls.last_tick_us) * 1e-6,
               static_cast<unsigned long long>(ls.missed_ticks), static_cast<long long>(tick.stats().max_late_us),
+              static_cast<double>(tick.stats().max_late_at_us) * 1e-6,
               static_cast<long long>(ls.max_cycle_us), static_cast<unsigned long long>(ls.kicked),
               static_cast<unsigned long long>(ls.withheld));
   if (recorder) {
@@ -321,7 +333,7 @@ int run(const Args& a) {
                 static_cast<unsigned long long>(rs.commits), static_cast<unsigned long long>(rs.segments),
                 recorder->run_dir().string().c_str());
   }
-  std::printf("\n");
+  std::printf(", heap allocations in the loop %llu\n", static_cast<unsigned long long>(allocations));
   return 0;
 }
 

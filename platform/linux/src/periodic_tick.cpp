@@ -39,12 +39,15 @@ hal::TickResult LinuxPeriodicTick::wait_next() {
     return {next_us_ - p, 0};
   }
   const hal::TimeUs now = clock_.now_us();
+  stats_.last_late_us = now - next_us_;  // after the deadline slept for (missed ticks included)
   const Served s = serve(next_us_, now, period_us_);
   next_us_ = s.next_deadline_us;
   ++stats_.ticks;
   stats_.missed += s.missed;
-  stats_.last_late_us = now - s.tick_us;
-  if (stats_.last_late_us > stats_.max_late_us) stats_.max_late_us = stats_.last_late_us;
+  if (stats_.last_late_us > stats_.max_late_us) {
+    stats_.max_late_us = stats_.last_late_us;
+    stats_.max_late_at_us = s.tick_us;
+  }
   return {s.tick_us, s.missed};
 }
 

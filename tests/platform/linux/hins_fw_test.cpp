@@ -126,9 +126,9 @@ TEST(HinsFw, ABadBoardFileIsOneLineNamingTheKeyExitTwo) {
     std::string from, to, expect;
   };
   const std::vector<Case> cases = {
-      {"cs6 = \"/dev/spidev6.1\"", "cs6 = \"/dev/spidev6.1\"\ncs7 = \"/dev/spidev6.2\"", "unknown key 'spi.cs7'"},
-      {"cs3 = \"/dev/spidev1.1\"", "", "'spi.cs3' is missing"},
-      {"line4 = 26", "line4 = 5000", "irq.line4"},
+      {"cs6 = \"/dev/spidev0.6\"", "cs6 = \"/dev/spidev0.6\"\ncs7 = \"/dev/spidev0.7\"", "unknown key 'spi.cs7'"},
+      {"cs3 = \"/dev/spidev0.3\"", "", "'spi.cs3' is missing"},
+      {"line4 = 27", "line4 = 5000", "irq.line4"},
       {"accel_variant = \"ADXL355\"", "accel_variant = \"ADXL356\"", "board.accel_variant"},
       {"baud = 115200", "baud = \"fast\"", "gnss.baud"},
       {"arm_length_m = 0.4", "arm_length_m = 0.5", "'board.arm_length_m' = 0.5: must be the firmware scenario's arm"},
@@ -164,7 +164,7 @@ TEST(HinsFw, CheckOnABoardFileNamingAbsentDevicesIsOneLinePerDeviceExitOne) {
   for (const std::string& x : l) EXPECT_EQ(x.rfind("hins-fw: missing device: ", 0), 0u) << x;
   for (int cs = 0; cs < 7; ++cs) EXPECT_NE(r.err.find("spi.cs" + std::to_string(cs) + " "), std::string::npos) << cs;
   for (int i = 0; i < 7; ++i) EXPECT_NE(r.err.find("irq.line" + std::to_string(i) + ":"), std::string::npos) << i;
-  EXPECT_NE(r.err.find("gnss.pps_line: gpiochip0 line 18"), std::string::npos);
+  EXPECT_NE(r.err.find("gnss.pps_line: gpiochip0 line 4"), std::string::npos);
   EXPECT_NE(r.err.find("gnss.serial: /dev/ttyAMA0"), std::string::npos);
   EXPECT_NE(r.err.find("can.interface: can0"), std::string::npos);
 }
@@ -202,6 +202,7 @@ TEST(HinsFw, SigtermEndsAfterTheCurrentCycleWithTheRecorderFlushed) {
       << out;
   const unsigned long cycles = std::stoul(m[1]), recorded = std::stoul(m[3]), dropped = std::stoul(m[4]);
   const double last_tick_s = std::stod(m[2]);
+  EXPECT_NE(out.find("heap allocations in the loop 0\n"), std::string::npos) << out;
   EXPECT_GT(cycles, 200u);
   EXPECT_EQ(recorded + dropped, cycles);  // every cycle that ran reached the recorder or was counted
   // Sealed, flushed, readable: the last cycle's sample is in the file.

@@ -14,8 +14,9 @@ namespace hins::platform {
 struct TickStats {
   std::uint64_t ticks = 0;         // ticks served
   std::uint64_t missed = 0;        // ticks that elapsed unserved
-  std::int64_t max_late_us = 0;    // worst wake-up after the served tick's deadline
+  std::int64_t max_late_us = 0;    // worst wake-up after the deadline slept for
   std::int64_t last_late_us = 0;
+  hal::TimeUs max_late_at_us = 0;  // the tick served after the worst wake-up
 };
 
 class LinuxPeriodicTick final : public hal::PeriodicTick {

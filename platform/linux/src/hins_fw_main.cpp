@@ -8,6 +8,7 @@
 // Exit status: 0 clean stop (SIGTERM/SIGINT, or --cycles done; --check: everything present and
 // the chips answered), 1 a device missing or the chips' probe failed, 2 bad arguments, a bad
 // board file or firmware configuration (one line naming the key and what is wrong).
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -41,6 +42,8 @@
 #include "hins/sim/input_error.hpp"
 #include "hins/sim/scenario.hpp"
 #include "hins/sim/simulated_board.hpp"
+#include "hins/sim/simulated_gnss_receiver.hpp"
+#include "hins/sim/truth_generator.hpp"
 #include "hins/telemetry/frame_catalog.hpp"
 
 namespace {
@@ -180,6 +183,8 @@ int run(const Args& a) {
   Devices dev(clock);
   std::unique_ptr<sim::ConstantMotion> rest;
   std::unique_ptr<sim::SimulatedBoard> sim_board;
+  std::unique_ptr<sim::SimulatedGnssReceiver> sim_gnss;
+  sim::TruthPoint rest_truth;
   drivers::ReferenceBoardSampleSource::Bus bus;
   if (a.simulated) {
     rest = std::make_unique<sim::ConstantMotion>(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, -9.81));
@@ -188,7 +193,17 @@ int run(const Args& a) {
     spec.accel_adxl357 = b.accel_variant == drivers::Adxl35xVariant::adxl357;
     sim_board = std::make_unique<sim::SimulatedBoard>(*rest, spec);
     bus = sim_board->bus();
-    std::printf("hins-fw: simulated board (host_sim chip models at rest), no GNSS, no CAN\n");
+    // The scenario's receiver on the UBX byte path, at the launcher's position.
+    if (s.gnss_path.bytes) {
+      sim::SimulatedGnssReceiverConfig rc;
+      rc.model = s.sensors.gnss;
+      rc.claim = sim::accuracy_claim(s.sensors.gnss);
+      rc.baud = s.gnss_path.baud;
+      sim_gnss = std::make_unique<sim::SimulatedGnssReceiver>(rc, s.seed);
+      rest_truth = sim::TruthGenerator(s.trajectory).initial();
+    }
+    std::printf("hins-fw: simulated board (host_sim chip models at rest)%s, no CAN\n",
+                sim_gnss ? " and GNSS receiver" : ", no GNSS");
   } else {
     const std::vector<std::string> missing = open_devices(b, dev);
     for (const auto& m : missing) std::cerr << "hins-fw: missing device: " << m << "\n";
@@ -205,7 +220,15 @@ int run(const Args& a) {
   const bool platform_clocks_ok = res_ns > 0 && res_ns <= 1000;
 
   std::unique_ptr<drivers::GnssReceiverDriver> gnss;
-  if (dev.has_serial) {
+  if (sim_gnss) {
+    drivers::GnssDriverConfig gc;
+    gc.baud = s.gnss_path.baud;
+    gnss = std::make_unique<drivers::GnssReceiverDriver>(sim_gnss->serial(), s.gnss_path.pps ? &sim_gnss->pps() : nullptr, gc);
+    if (gnss->start() != hal::Status::ok) {
+      std::cerr << "hins-fw: the simulated GNSS receiver did not start\n";
+      return 1;
+    }
+  } else if (dev.has_serial) {
     drivers::GnssDriverConfig gc;
     gc.baud = b.gnss_baud;
     gnss = std::make_unique<drivers::GnssReceiverDriver>(dev.serial, dev.has_pps ? dev.pps_line.get() : nullptr, gc);
@@ -297,6 +320,10 @@ int run(const Args& a) {
     if (sim_board) {
       const sim::NotCountedScope chips_not_firmware;
       sim_board->advance_to(t.tick_time_us);
+      if (sim_gnss) {
+        rest_truth.t_s = static_cast<double>(t.tick_time_us) * 1e-6;
+        sim_gnss->advance_to(t.tick_time_us, rest_truth);
+      }
     }
     app.run_cycle(t);
     if (!recorder) return;
@@ -306,7 +333,14 @@ int run(const Args& a) {
     e->has_sample = out.sample_ok;
     if (out.sample_ok) e->sample = app.sample();
     e->fix_count = static_cast<std::uint8_t>(app.fix_count());
-    for (std::size_t i = 0; i < app.fix_count() && i < e->fixes.size(); ++i) e->fixes[i] = app.fix(i);
+    // A replay runs one cycle per sample and hands a fix to the cycle at its t_rx. On the device
+    // path a cycle navigates on the sample of the interval that ended one cycle before its tick,
+    // so the fix is recorded as reaching the firmware at that cycle's time of validity: the
+    // replay fuses it with the same sample (t_rx is reported, never used in the filter's math).
+    for (std::size_t i = 0; i < app.fix_count() && i < e->fixes.size(); ++i) {
+      e->fixes[i] = app.fix(i);
+      e->fixes[i].t_rx_us = std::max(out.t_us, e->fixes[i].t_us);
+    }
     e->alt_count = 0;
     e->nav = out;
     recorder->commit();

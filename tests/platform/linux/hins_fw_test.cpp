@@ -234,6 +234,9 @@ TEST(HinsFw, ARecordedRunReplaysByteForByteInHinsSim) {
   const fs::path f = dir / "flight";
   const std::string nav = slurp(f / "nav_autonomous.csv");
   EXPECT_NE(nav.find(",gyro,"), std::string::npos) << "the run should navigate after its 3.2 s alignment";
+  // The simulated receiver's fixes came through the UBX byte path and were recorded as decoded.
+  const auto fixes = hins::sim::read_csv(f / "gnss.csv", hins::sim::columns::gnss(), hins::sim::columns::gnss_optional());
+  EXPECT_GE(fixes.rows.size(), 3u);
 
   const Proc p = spawn({HINS_SIM, "replay", "--sensors", (f / "sensors.csv").string(), "--gnss", (f / "gnss.csv").string(),
                         "--alt", (f / "alt.csv").string(), "--config", (dir / "fw.toml").string(), "--out",

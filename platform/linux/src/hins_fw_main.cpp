@@ -157,6 +157,14 @@ int run(const Args& a) {
               << ": must be the firmware scenario's arm, " << s.devices.arm_m << " m (" << s.file.string() << ")\n";
     return 2;
   }
+  // On a board the configured launcher position and heading are the survey itself; a scenario
+  // that draws survey errors would also make `hins-sim replay` fly another start than the board.
+  if (s.alignment_survey.pos_std_m != 0 || s.alignment_survey.yaw_std_deg != 0) {
+    std::cerr << "hins-fw: " << s.file.string() << ": key 'firmware.alignment.survey_"
+              << (s.alignment_survey.pos_std_m != 0 ? "pos_std_m" : "yaw_std_deg")
+              << "': must be 0 on a board (the configured start is the survey; replay would draw an error)\n";
+    return 2;
+  }
   app::FirmwareConfig fw = s.firmware;
   fw.require_calibration = b.calibration_required;
   app::LoadedFiles loaded;

@@ -146,6 +146,20 @@ TEST(HinsFw, ABadBoardFileIsOneLineNamingTheKeyExitTwo) {
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << "wanted '" << c.expect << "' in: " << r.err;
     EXPECT_NE(r.err.find("bad.toml"), std::string::npos) << r.err;
   }
+  // The firmware scenario is checked as strictly, and a survey error has no place on a board.
+  const std::string fw = slurp(dir / "fw.toml");
+  write(dir / "fw.toml", fw + "\n[firmware.alignment.extra]\nx = 1\n");
+  FwRun r = run_fw({"--board", "board.toml", "--check"}, dir);
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+  EXPECT_NE(r.err.find("fw.toml"), std::string::npos) << r.err;
+  std::string surveyed = fw;
+  surveyed.replace(surveyed.find("duration_s = 3.2"), 16, "duration_s = 3.2\nsurvey_pos_std_m = 5.0");
+  write(dir / "fw.toml", surveyed);
+  r = run_fw({"--board", "board.toml", "--check"}, dir);
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("'firmware.alignment.survey_pos_std_m': must be 0 on a board"), std::string::npos) << r.err;
+  write(dir / "fw.toml", fw);
   const FwRun none = run_fw({"--board", "no-such-board.toml"}, dir);
   EXPECT_EQ(none.rc, 2);
   EXPECT_EQ(lines(none.err).size(), 1u) << none.err;

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <thread>
 
@@ -78,13 +79,27 @@ void expect_readable(const fs::path& dir) {
     EXPECT_NO_THROW(sim::read_csv(dir / nav, sim::columns::nav(), {}, 2)) << dir / nav;
 }
 
-TEST(FlightRecorder, RotatesIntoSealedSegmentsThatJoinIntoOneReplayableSet) {
-  const fs::path dir = hins::test::fresh_scratch_dir("rec_rotate");
+// A recorder on a fresh folder, started.
+RecorderConfig config(const std::string& name, std::uint32_t segment_cycles,
+                      std::uint64_t max_total_bytes = RecorderConfig{}.max_total_bytes) {
   RecorderConfig cfg;
-  cfg.dir = dir;
-  cfg.segment_cycles = 100;
-  FlightRecorder r(cfg);
-  ASSERT_TRUE(r.start()) << r.error();
+  cfg.dir = hins::test::fresh_scratch_dir(name);
+  cfg.segment_cycles = segment_cycles;
+  cfg.max_total_bytes = max_total_bytes;
+  return cfg;
+}
+
+std::unique_ptr<FlightRecorder> started(const RecorderConfig& cfg) {
+  auto r = std::make_unique<FlightRecorder>(cfg);
+  EXPECT_TRUE(r->start()) << r->error();
+  return r;
+}
+
+TEST(FlightRecorder, RotatesIntoSealedSegmentsThatJoinIntoOneReplayableSet) {
+  const RecorderConfig cfg = config("rec_rotate", 100);
+  const fs::path dir = cfg.dir;
+  auto rp = started(cfg);
+  FlightRecorder& r = *rp;
   EXPECT_EQ(r.run_dir().filename(), "run-000001");
   push(r, 1, 451);
   r.stop();
@@ -121,13 +136,10 @@ TEST(FlightRecorder, RotatesIntoSealedSegmentsThatJoinIntoOneReplayableSet) {
 }
 
 TEST(FlightRecorder, KeepsWithinItsDiskBudgetDeletingTheOldestSegments) {
-  const fs::path dir = hins::test::fresh_scratch_dir("rec_budget");
-  RecorderConfig cfg;
-  cfg.dir = dir;
-  cfg.segment_cycles = 100;
-  cfg.max_total_bytes = 400 * 1024;  // a segment of 100 cycles is ≈ 90 kB
-  FlightRecorder r(cfg);
-  ASSERT_TRUE(r.start());
+  const RecorderConfig cfg = config("rec_budget", 100, 400 * 1024);  // a segment of 100 cycles is ≈ 120 kB
+  const fs::path dir = cfg.dir;
+  auto rp = started(cfg);
+  FlightRecorder& r = *rp;
   push(r, 1, 2001);
   r.stop();
   EXPECT_GT(r.stats().deleted_segments, 0u);
@@ -154,12 +166,10 @@ void tear(const fs::path& file) {
 }
 
 TEST(FlightRecorder, APowerCutLosesAtMostTheLastSecondAndLeavesNoCorruptFile) {
-  const fs::path dir = hins::test::fresh_scratch_dir("rec_cut");
-  RecorderConfig cfg;
-  cfg.dir = dir;
-  cfg.segment_cycles = 1000;
-  FlightRecorder r(cfg);
-  ASSERT_TRUE(r.start());
+  const RecorderConfig cfg = config("rec_cut", 1000);
+  const fs::path dir = cfg.dir;
+  auto rp = started(cfg);
+  FlightRecorder& r = *rp;
   push(r, 1, 351);
   wait_written(r, 350);
   const fs::path open = r.run_dir() / "seg-0001.open";
@@ -181,11 +191,10 @@ TEST(FlightRecorder, APowerCutLosesAtMostTheLastSecondAndLeavesNoCorruptFile) {
 }
 
 TEST(FlightRecorder, ATornCommitRecordFallsBackToTheOlderSlot) {
-  const fs::path dir = hins::test::fresh_scratch_dir("rec_torn_commit");
-  RecorderConfig cfg;
-  cfg.dir = dir;
-  FlightRecorder r(cfg);
-  ASSERT_TRUE(r.start());
+  const RecorderConfig cfg = config("rec_torn_commit", RecorderConfig{}.segment_cycles);
+  const fs::path dir = cfg.dir;
+  auto rp = started(cfg);
+  FlightRecorder& r = *rp;
   push(r, 1, 251);
   wait_written(r, 250);
   const fs::path open = r.run_dir() / "seg-0001.open";

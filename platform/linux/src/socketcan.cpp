@@ -20,7 +20,7 @@ SocketCanBus::~SocketCanBus() {
 }
 
 bool SocketCanBus::open(const std::string& interface, const std::vector<CanFilter>& filters, std::uint32_t restart_ms) {
-  restart_ms_ = restart_ms;
+  recovery_ = BusOffRecovery(restart_ms);
   fd_ = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
   if (fd_ < 0) {
     error_ = std::string("no CAN sockets (") + std::strerror(errno) + ")";
@@ -95,9 +95,7 @@ hal::Status SocketCanBus::receive(hal::CanFrame& out) {
     raw.can_id = k.can_id;
     raw.len = k.len;
     std::memcpy(raw.data, k.data, 8);
-    const bool was_off = decoder_.counters().bus_off;
     const RawKind kind = decoder_.take(raw, out);
-    if (!was_off && decoder_.counters().bus_off) bus_off_since_us_ = clock_.now_us();
     if (kind == RawKind::data) {
       out.time_us = clock_.now_us();
       return hal::Status::ok;
@@ -106,13 +104,7 @@ hal::Status SocketCanBus::receive(hal::CanFrame& out) {
 }
 
 void SocketCanBus::maybe_restart() {
-  if (!decoder_.counters().bus_off || bus_off_since_us_ < 0) return;
-  const hal::TimeUs now = clock_.now_us();
-  const hal::TimeUs wait = static_cast<hal::TimeUs>(restart_ms_) * 1000;
-  if (now - bus_off_since_us_ < wait) return;
-  if (last_restart_us_ >= 0 && now - last_restart_us_ < wait) return;
-  last_restart_us_ = now;
-  (void)request_restart();
+  if (recovery_.restart_due(decoder_.counters().bus_off, clock_.now_us())) (void)request_restart();
 }
 
 // RTM_NEWLINK with IFLA_LINKINFO { IFLA_INFO_KIND "can", IFLA_INFO_DATA { IFLA_CAN_RESTART 1 } }:

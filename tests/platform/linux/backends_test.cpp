@@ -281,6 +281,20 @@ TEST(SocketCan, FramesToTheKernelLayout) {
   EXPECT_FALSE(CanStateDecoder::to_raw(f, r));
 }
 
+TEST(SocketCan, BusOffRestartIsRequestedAfterTheDelayThenEveryDelayUntilBackOnTheBus) {
+  BusOffRecovery r(100);
+  EXPECT_FALSE(r.restart_due(false, 0));
+  EXPECT_FALSE(r.restart_due(true, 1'000'000));   // bus-off begins
+  EXPECT_FALSE(r.restart_due(true, 1'099'999));
+  EXPECT_TRUE(r.restart_due(true, 1'100'000));    // 100 ms later: ask
+  EXPECT_FALSE(r.restart_due(true, 1'150'000));   // not again at once
+  EXPECT_TRUE(r.restart_due(true, 1'200'000));    // still off: ask again
+  EXPECT_FALSE(r.restart_due(false, 1'210'000));  // restarted
+  EXPECT_FALSE(r.restart_due(true, 1'250'000));   // a new bus-off waits its own delay
+  EXPECT_TRUE(r.restart_due(true, 1'350'000));
+  EXPECT_EQ(r.requests(), 3u);
+}
+
 TEST(SocketCan, OpeningAnAbsentInterfaceFailsWithAReason) {
   const LinuxMonotonicClock clock;
   SocketCanBus bus(clock);

@@ -53,6 +53,33 @@ class CanStateDecoder {
   std::uint32_t bus_offs_ = 0;
 };
 
+// When to ask the kernel for a controller restart: restart_ms after the bus-off began, then
+// again every restart_ms while the controller stays off; never while it is on the bus.
+class BusOffRecovery {
+ public:
+  explicit BusOffRecovery(std::uint32_t restart_ms) : wait_us_(static_cast<hal::TimeUs>(restart_ms) * 1000) {}
+  // The controller's state as last decoded, and the time.
+  bool restart_due(bool bus_off, hal::TimeUs now_us) {
+    if (!bus_off) {
+      since_us_ = last_us_ = -1;
+      return false;
+    }
+    if (since_us_ < 0) since_us_ = now_us;
+    if (now_us - since_us_ < wait_us_) return false;
+    if (last_us_ >= 0 && now_us - last_us_ < wait_us_) return false;
+    last_us_ = now_us;
+    ++requests_;
+    return true;
+  }
+  std::uint32_t requests() const { return requests_; }
+
+ private:
+  hal::TimeUs wait_us_;
+  hal::TimeUs since_us_ = -1;  // bus-off since
+  hal::TimeUs last_us_ = -1;   // last restart requested
+  std::uint32_t requests_ = 0;
+};
+
 class SocketCanBus final : public hal::CanBus {
  public:
   explicit SocketCanBus(const LinuxMonotonicClock& clock) : clock_(clock) {}
@@ -73,9 +100,7 @@ class SocketCanBus final : public hal::CanBus {
   const LinuxMonotonicClock& clock_;
   int fd_ = -1;
   int ifindex_ = 0;
-  std::uint32_t restart_ms_ = 100;
-  hal::TimeUs bus_off_since_us_ = -1;
-  hal::TimeUs last_restart_us_ = -1;
+  BusOffRecovery recovery_{100};
   CanStateDecoder decoder_;
   std::string error_;
 };

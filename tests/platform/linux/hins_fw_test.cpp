@@ -264,6 +264,23 @@ TEST(HinsFw, ARecordedRunReplaysByteForByteInHinsSim) {
   }
 }
 
+TEST(HinsFw, WithoutRealTimeRightsItWarnsAndFliesOnTheNormalScheduler) {
+  if (geteuid() != 0 || !fs::exists("/usr/bin/setpriv") || !fs::exists("/usr/bin/prlimit"))
+    GTEST_SKIP() << "needs root to drop its capabilities (setpriv) and prlimit";
+  const fs::path dir = hins::test::fresh_scratch_dir("fw_no_rt");
+  sim_board(dir);
+  // No capabilities and no lockable memory: what a service without LimitRTPRIO/LimitMEMLOCK gets.
+  const Proc p = spawn({"/usr/bin/prlimit", "--memlock=0:0", "--rtprio=0:0", "/usr/bin/setpriv", "--bounding-set=-all",
+                        "--inh-caps=-all", HINS_FW, "--board", "board.toml", "--simulated-board", "--cycles", "30"},
+                       dir);
+  ASSERT_EQ(wait_for(p, std::chrono::seconds(60)), 0) << slurp(p.err);
+  const std::string err = slurp(p.err), out = slurp(p.out);
+  EXPECT_NE(err.find("warning: mlockall refused"), std::string::npos) << err;
+  EXPECT_NE(err.find("SCHED_FIFO 80 refused"), std::string::npos) << err;
+  EXPECT_NE(out.find("flying: 100 Hz, normal scheduler"), std::string::npos) << out;
+  EXPECT_NE(out.find("stopped after 30 cycles"), std::string::npos) << out;
+}
+
 // ---- watchdog through hins-fw ----
 
 TEST(HinsFw, KicksTheWatchdogDeviceOncePerGoodCycleAndDisarmsItOnStop) {

@@ -74,10 +74,15 @@ hal::Status SocketCanBus::send(const hal::CanFrame& frame) {
   k.len = raw.len;
   std::memcpy(k.data, raw.data, 8);
   const ssize_t n = ::write(fd_, &k, sizeof k);
-  if (n == static_cast<ssize_t>(sizeof k)) return hal::Status::ok;
-  ++decoder_.counters().tx_dropped;
-  if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == ENOBUFS)) return hal::Status::busy;
-  if (n < 0 && errno == ENETDOWN) return hal::Status::bus_off;
+  const hal::Status st = send_status(n == static_cast<ssize_t>(sizeof k), n < 0 ? errno : EIO);
+  if (st != hal::Status::ok) ++decoder_.counters().tx_dropped;
+  return st;
+}
+
+hal::Status send_status(bool written, int error) {
+  if (written) return hal::Status::ok;
+  if (error == EAGAIN || error == EWOULDBLOCK || error == ENOBUFS) return hal::Status::busy;
+  if (error == ENETDOWN) return hal::Status::bus_off;
   return hal::Status::io_error;
 }
 

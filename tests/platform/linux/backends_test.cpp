@@ -4,6 +4,7 @@
 // here has neither AF_CAN nor a gpiochip: those backends are checked to fail cleanly, and
 // their logic through the seams; the VM issue runs the real kernel paths.
 #include <fcntl.h>
+#include <cerrno>
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <pty.h>
@@ -293,6 +294,14 @@ TEST(SocketCan, BusOffRestartIsRequestedAfterTheDelayThenEveryDelayUntilBackOnTh
   EXPECT_FALSE(r.restart_due(true, 1'250'000));   // a new bus-off waits its own delay
   EXPECT_TRUE(r.restart_due(true, 1'350'000));
   EXPECT_EQ(r.requests(), 3u);
+}
+
+TEST(SocketCan, AFullTransmitQueueDropsTheFrameWithoutWaiting) {
+  EXPECT_EQ(send_status(true, 0), hal::Status::ok);
+  EXPECT_EQ(send_status(false, EAGAIN), hal::Status::busy);   // the socket's queue (non-blocking)
+  EXPECT_EQ(send_status(false, ENOBUFS), hal::Status::busy);  // the interface's queue (txqueuelen)
+  EXPECT_EQ(send_status(false, ENETDOWN), hal::Status::bus_off);
+  EXPECT_EQ(send_status(false, EIO), hal::Status::io_error);
 }
 
 TEST(SocketCan, OpeningAnAbsentInterfaceFailsWithAReason) {

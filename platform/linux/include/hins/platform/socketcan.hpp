@@ -53,6 +53,12 @@ class CanStateDecoder {
   std::uint32_t bus_offs_ = 0;
 };
 
+// What a write() of one frame to the raw socket means for the cycle: written; the transmit queue
+// full (EAGAIN, ENOBUFS: the frame is dropped, never waited for); the interface down (bus-off
+// with the kernel's own restart, or `ip link set down`); anything else an I/O error. error is
+// errno after a failed or short write.
+hal::Status send_status(bool written, int error);
+
 // When to ask the kernel for a controller restart: restart_ms after the bus-off began, then
 // again every restart_ms while the controller stays off; never while it is on the bus.
 class BusOffRecovery {

@@ -236,6 +236,19 @@ TEST(HinsFw, SigtermEndsAfterTheCurrentCycleWithTheRecorderFlushed) {
         << "a gap in the recording at row " << i;
 }
 
+TEST(HinsFw, SigintEndsItCleanlyToo) {
+  const fs::path dir = hins::test::fresh_scratch_dir("fw_sigint");
+  sim_board(dir);
+  const Proc p = spawn({HINS_FW, "--board", "board.toml", "--simulated-board"}, dir);
+  for (int i = 0; i < 2000 && slurp(p.out).find("flying") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_EQ(kill(p.pid, SIGINT), 0);
+  ASSERT_EQ(wait_for(p, std::chrono::seconds(20)), 0) << slurp(p.err);
+  EXPECT_NE(slurp(p.out).find("stopped after"), std::string::npos);
+  EXPECT_TRUE(fs::is_directory(dir / "rec" / "run-000001" / "seg-0001"));
+}
+
 TEST(HinsFw, ARecordedRunReplaysByteForByteInHinsSim) {
   const fs::path dir = hins::test::fresh_scratch_dir("fw_replay");
   sim_board(dir, "kind = \"none\"", 1);  // a segment per second: the run rotates

@@ -14,9 +14,10 @@ set(_work ${CMAKE_CURRENT_BINARY_DIR})
 
 # The core's 13 host-free unit suites (60 tests) on the target; exit status = failed tests.
 add_test(NAME target_unit_tests_mps2_an500 COMMAND bash ${_here}/run_qemu.sh ${_unit})
-# Fault -> record -> watchdog reset -> the record read after the reset.
+# Fault -> record -> watchdog reset -> the record read after the reset; and an unkicked
+# watchdog (the cycles stop after 100 of a 3 s flight): NMI recorded, then the reset.
 add_test(NAME target_fault_record_and_watchdog_reset
-  COMMAND bash ${_here}/run_fault_test.sh ${_replay} ${_work}/fault)
+  COMMAND bash ${_here}/run_fault_test.sh ${_replay} ${_work}/fault $<TARGET_FILE:hins-sim> $<TARGET_FILE:hins-m7-pack-flight>)
 # Flash <= 256 KiB, static RAM <= 128 KiB, no allocator symbol, 100 Hz stack <= 8 KiB (the
 # issue's budgets). Measured (docs/cortex-m7.md): flash 88.9 KiB, RAM 73.0 KiB, stack 6976 B.
 add_test(NAME target_budgets_mps2_an500

@@ -23,9 +23,10 @@ import sys
 CHANNEL_MODES = ["off", "align", "align_failed", "gyro", "abins"]
 FLIGHT_MODES = ["bit", "align", "ready", "flight", "gnss_lost", "fault"]
 CH = struct.Struct("<II9d")  # NavChannelRecord, 80 bytes
-REC = struct.Struct("<qBBBBIII")  # NavRecord's head, 24 bytes
+REC = struct.Struct("<qBBBBII8II")  # NavRecord's head, 56 bytes
 REC_SIZE = REC.size + 3 * CH.size
-assert REC_SIZE == 264
+assert REC_SIZE == 296
+TASKS = ["sense", "aiding", "alignment", "nav_corrected", "modes", "nav_autonomous", "publish", "telemetry"]
 A = 6378137.0
 E2 = 6.69437999014e-3
 INSTR_PER_TICK = 40
@@ -34,16 +35,19 @@ INSTR_PER_TICK = 40
 def read_target(path):
     data = open(path, "rb").read()
     if len(data) % REC_SIZE:
-        sys.exit(f"compare_nav: {path}: {len(data)} bytes is not a whole number of 264-byte records")
+        sys.exit(f"compare_nav: {path}: {len(data)} bytes is not a whole number of 296-byte records")
     rows = []
     for off in range(0, len(data), REC_SIZE):
-        t_us, ok, fm, sel, nfix, ticks, nc_ticks, missed = REC.unpack_from(data, off)
+        head = REC.unpack_from(data, off)
+        t_us, ok, fm, sel, nfix, ticks, missed = head[:7]
+        task_ticks = head[7:15]
+        nc_ticks = task_ticks[3]
         chans = {}
         for i, name in enumerate(("corrected", "autonomous", "selected")):
             v = CH.unpack_from(data, off + REC.size + i * CH.size)
             chans[name] = {"mode": v[0], "lat": v[2], "lon": v[3], "h": v[4], "v": v[5:8], "eul": v[8:11]}
         rows.append({"t_us": t_us, "ok": ok, "flight_mode": fm, "fixes": nfix, "ticks": ticks,
-                     "nc_ticks": nc_ticks, "missed": missed, "ch": chans})
+                     "nc_ticks": nc_ticks, "task_ticks": task_ticks, "missed": missed, "ch": chans})
     return rows
 
 
@@ -131,6 +135,10 @@ def main():
         print(f"corrected channel's task on the {len(filt)} cycles with a GNSS fix (the 1 Hz filter update): "
               f"worst {max(filt) * INSTR_PER_TICK}, median {statistics.median(filt) * INSTR_PER_TICK:.0f}; "
               f"on the other cycles: worst {max(nofilt) * INSTR_PER_TICK}, median {statistics.median(nofilt) * INSTR_PER_TICK:.0f}")
+    print("instructions per task (worst / median over the cycles):")
+    for i, name in enumerate(TASKS):
+        col = [r["task_ticks"][i] for r in target]
+        print(f"  {name:15s} {max(col) * INSTR_PER_TICK:8d} / {statistics.median(col) * INSTR_PER_TICK:8.0f}")
     if a.max_instr is not None and worst_i > a.max_instr:
         failures.append(f"worst cycle {worst_i} instructions exceeds {a.max_instr:.0f}")
     if a.max_filter_instr is not None and filt and max(filt) * INSTR_PER_TICK > a.max_filter_instr:

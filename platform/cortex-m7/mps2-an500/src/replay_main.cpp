@@ -2,8 +2,9 @@
 // mps2-an500 board under qemu, fed a recorded flight through semihosting, paced by the 100 Hz
 // SysTick tick, telemetry out as SLCAN on UART1, the log on UART0, the watchdog kicked after
 // every healthy cycle. Command line (semihosting: -semihosting-config enable=on,arg=PROGRAM,
-// arg=FLIGHT_FILE,arg=NAV_OUT_FILE[,arg=fault]); `fault` injects a BusFault to test the fault
-// record and the watchdog reset.
+// arg=FLIGHT_FILE,arg=NAV_OUT_FILE[,arg=fault|hang]); `fault` injects a BusFault to test the
+// fault record and the watchdog reset, `hang` stops after 100 cycles without kicking the
+// watchdog (its NMI is recorded, its second expiry resets).
 // Exit status: 0 flight navigated, 2 bad input file, 3 configuration refused, 4 write failed.
 #include <cstring>
 #include <new>
@@ -63,7 +64,7 @@ class RecordAltSource final : public sensing::AltSource {
   std::uint32_t next_ = 0;
 };
 
-// Timer ticks of each task of the cycle (the corrected channel's is recorded).
+// Timer ticks of each task of the cycle.
 class TaskTimer final : public sched::TaskObserver {
  public:
   explicit TaskTimer(const mps2::Timer0Clock& clock) : clock_(clock) {}
@@ -141,8 +142,10 @@ int hins_main() {
     // The fault test: the reset happened and the record came through it.
     const std::uint32_t exception = last_fault()->exception;
     clear_fault_record();
-    sh::exit(exception == 5 ? 10 : 11);  // 10: the BusFault that was injected
+    // 10: the BusFault that was injected; 12: the watchdog's NMI after the cycles stopped.
+    sh::exit(exception == 5 ? 10 : exception == 2 ? 12 : 11);
   }
+  const bool hang = argv[3] != nullptr && std::strcmp(argv[3], "hang") == 0;
   if (argv[3] != nullptr && std::strcmp(argv[3], "fault") == 0) {
     (void)mps2::watchdog().start(50);
     inject_fault();
@@ -181,6 +184,11 @@ int hins_main() {
   std::size_t buffered = 0;
   std::uint32_t worst_ticks = 0;
   for (std::uint64_t k = 0; k < h.cycles; ++k) {
+    if (hang && k == 100) {
+      mps2::log_uart().print("hins: hanging after 100 cycles\r\n");
+      for (;;) {
+      }
+    }
     if (sh::read(in, &g_record, sizeof g_record) != sizeof g_record) fail(2, "flight file: short record");
     g_samples.set(&g_record);
     g_gnss.set(&g_record);
@@ -201,8 +209,9 @@ int hins_main() {
     n.selected_position = static_cast<std::uint8_t>(o.selected_position);
     n.fix_count = static_cast<std::uint8_t>(app->fix_count());
     n.cycle_ticks = ticks;
-    n.nav_corrected_ticks = g_task_timer.ticks(3);
     n.missed_ticks = t.missed;
+    for (std::size_t i = 0; i < app::FirmwareApp::kTaskCount; ++i) n.task_ticks[i] = g_task_timer.ticks(i);
+    n.reserved = 0;
     fill(n.corrected, o.corrected);
     fill(n.autonomous, o.autonomous);
     fill(n.selected, o.selected);

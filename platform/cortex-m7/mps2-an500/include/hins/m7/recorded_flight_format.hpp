@@ -56,13 +56,14 @@ struct NavRecord {
   std::uint8_t selected_position;  // app::PositionSource
   std::uint8_t fix_count;          // GNSS fixes that reached the firmware this cycle
   std::uint32_t cycle_ticks;       // run_cycle, timer ticks of 40 ns (= 40 instructions under -icount shift=0)
-  std::uint32_t nav_corrected_ticks;  // the corrected channel's task alone (the 1 Hz filter update lands here)
   std::uint32_t missed_ticks;
+  std::uint32_t task_ticks[8];     // each task of the table, in table order (nav_corrected, index 3, has the 1 Hz filter update)
+  std::uint32_t reserved;
   NavChannelRecord corrected, autonomous, selected;
 };
 
 static_assert(sizeof(FlightHeader) == 32);
 static_assert(sizeof(NavChannelRecord) == 80);
-static_assert(sizeof(NavRecord) == 264);
+static_assert(sizeof(NavRecord) == 296);
 
 }  // namespace hins::m7

@@ -18,6 +18,9 @@ add_test(NAME target_unit_tests_mps2_an500 COMMAND bash ${_here}/run_qemu.sh ${_
 # watchdog (the cycles stop after 100 of a 3 s flight): NMI recorded, then the reset.
 add_test(NAME target_fault_record_and_watchdog_reset
   COMMAND bash ${_here}/run_fault_test.sh ${_replay} ${_work}/fault $<TARGET_FILE:hins-sim> $<TARGET_FILE:hins-m7-pack-flight>)
+# The no-heap rule holds at the link: an image calling malloc or operator new fails to link.
+add_test(NAME target_heap_use_fails_to_link
+  COMMAND bash ${_here}/check_heap_link_fails.sh ${_m7} ${PROJECT_SOURCE_DIR} ${_work}/heap_link)
 # Flash <= 256 KiB, static RAM <= 128 KiB, no allocator symbol, 100 Hz stack <= 8 KiB (the
 # issue's budgets). Measured (docs/cortex-m7.md): flash 88.9 KiB, RAM 73.0 KiB, stack 6976 B.
 add_test(NAME target_budgets_mps2_an500
@@ -50,7 +53,8 @@ add_test(NAME target_seed_flight_930s
   COMMAND bash ${_here}/run_seed_flight.sh $<TARGET_FILE:hins-sim> $<TARGET_FILE:hins-m7-pack-flight> ${_m7}
           ${PROJECT_SOURCE_DIR} ${_work}/seed930 930 ${_bounds930} 600000)
 
-set_tests_properties(target_unit_tests_mps2_an500 target_fault_record_and_watchdog_reset target_budgets_mps2_an500
+set_tests_properties(target_unit_tests_mps2_an500 target_fault_record_and_watchdog_reset target_heap_use_fails_to_link
+  target_budgets_mps2_an500
   target_budgets_unit_image target_budgets_stm32h743 target_seed_flight_60s target_seed_flight_930s PROPERTIES
   FIXTURES_REQUIRED cortex_m7_images SKIP_RETURN_CODE 77 LABELS "cross;target" TIMEOUT 600)
 set_tests_properties(target_seed_flight_930s PROPERTIES LABELS "cross;target;long" TIMEOUT 3600)

@@ -8,7 +8,7 @@ packages=(
   # host build and tests
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libtomlplusplus-dev nlohmann-json3-dev zlib1g-dev
+  libtomlplusplus-dev nlohmann-json3-dev zlib1g-dev libcli11-dev
   libgpiod-dev  # platform/linux: data-ready and PPS edges (libgpiod 1.6, Debian 12)
   nodejs $(command -v npm >/dev/null 2>&1 || echo npm)  # DBC test (tests/telemetry); some nodejs builds bundle npm
   # plots written by hins-sim run

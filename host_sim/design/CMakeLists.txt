@@ -9,4 +9,4 @@ add_library(hins_sim_design STATIC
   src/design_command.cpp)
 target_include_directories(hins_sim_design PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hins_sim_design PUBLIC
-  hins_abins hins_sim_sensors hins_sim_truth hins_sim_config hins_sim_io nlohmann_json::nlohmann_json Eigen3::Eigen)
+  hins_abins hins_sim_sensors hins_sim_truth hins_sim_config hins_sim_io hins_sim_command_line nlohmann_json::nlohmann_json Eigen3::Eigen)

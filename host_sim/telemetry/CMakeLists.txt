@@ -11,7 +11,7 @@ add_library(hins_sim_telemetry STATIC
   src/socketcan_reader.cpp
   src/tlm_cli.cpp)
 target_include_directories(hins_sim_telemetry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hins_sim_telemetry PUBLIC hins_sim_allocation_counter hins_telemetry hins_hal hins_sim_io hins_sim_config)
+target_link_libraries(hins_sim_telemetry PUBLIC hins_sim_allocation_counter hins_telemetry hins_hal hins_sim_io hins_sim_config hins_sim_command_line)
 
 add_executable(hins-tlm src/hins_tlm_main.cpp)
 target_link_libraries(hins-tlm PRIVATE hins_sim_telemetry)

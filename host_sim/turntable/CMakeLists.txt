@@ -17,4 +17,4 @@ add_library(hins_sim_turntable STATIC
 target_include_directories(hins_sim_turntable PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(hins_sim_turntable PRIVATE HINS_PROGRAM_DIR="${CMAKE_CURRENT_SOURCE_DIR}/programs")
 target_link_libraries(hins_sim_turntable PUBLIC
-  hins_calib hins_abins hins_sim_sensors hins_sim_truth hins_sim_config hins_sim_io)
+  hins_calib hins_abins hins_sim_sensors hins_sim_truth hins_sim_config hins_sim_io hins_sim_command_line hins_sim_data_dir)

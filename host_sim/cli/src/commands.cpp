@@ -1,13 +1,16 @@
 #include "hins/sim/commands.hpp"
 
-#include <charconv>
+#include <unistd.h>
+
 #include <iostream>
 
 #include "hins/sim/alignment_survey.hpp"
 #include "hins/sim/atomic_output_dir.hpp"
+#include "hins/sim/command_line.hpp"
 #include "hins/sim/input_error.hpp"
 #include "hins/sim/json_io.hpp"
 #include "hins/sim/plots.hpp"
+#include "hins/sim/progress_line.hpp"
 #include "hins/sim/recorded_flight.hpp"
 #include "hins/sim/scenario.hpp"
 #include "hins/sim/scenario_catalog.hpp"
@@ -16,25 +19,6 @@
 
 namespace hins::sim {
 namespace {
-
-// Takes the value of an option that needs one ("--out DIR").
-const std::string& value_of(const std::vector<std::string>& args, std::size_t& i) {
-  if (i + 1 >= args.size()) throw UsageError("option " + args[i] + " needs a value");
-  return args[++i];
-}
-
-std::uint64_t parse_seed(const std::string& s) {
-  std::uint64_t v = 0;
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size())
-    throw UsageError("--seed " + s + ": expected a non-negative integer");
-  return v;
-}
-
-void check_set(const std::string& kv) {
-  if (kv.find('=') == std::string::npos || kv.front() == '=')
-    throw UsageError("--set " + kv + ": expected key.path=value");
-}
 
 ReplacePolicy replace_policy(bool force) { return force ? ReplacePolicy::force : ReplacePolicy::own_output_only; }
 
@@ -47,6 +31,16 @@ void write_plots_or_warn(const std::filesystem::path& dir) {
   }
 }
 
+// Flies the runner with a progress line on stderr when it is a terminal (and not --quiet).
+LockstepResult run_with_progress(LockstepRunner& runner, bool quiet, const std::string& label,
+                                 std::optional<double> total_s) {
+  ProgressLine progress(std::cerr, !quiet && ::isatty(STDERR_FILENO) == 1, label, total_s);
+  runner.on_progress([&progress](std::int64_t t_us) { progress.update(t_us, progress.elapsed_s()); });
+  LockstepResult r = runner.run();
+  progress.finish();
+  return r;
+}
+
 nlohmann::ordered_json alignment_survey_json(const AlignmentSurveyError& survey) {
   return {{"pos_error_ned_m", {survey.pos_ned_m.x(), survey.pos_ned_m.y(), survey.pos_ned_m.z()}},
           {"yaw_error_deg", survey.yaw_deg}};
@@ -54,43 +48,64 @@ nlohmann::ordered_json alignment_survey_json(const AlignmentSurveyError& survey)
 
 }  // namespace
 
+// The options run and replay share: scenario overrides, the seed, the output folder policy.
+struct CommonOptions {
+  CLI::Option* seed = nullptr;
+  std::uint64_t seed_value = 0;
+};
+
+void add_common_options(CLI::App& app, std::vector<std::string>& sets, bool& force, bool& quiet, CommonOptions& c,
+                        const char* seed_help) {
+  app.add_flag("--quiet", quiet, "no progress line on the terminal");
+  app.add_option("--set", sets, "override a scenario key, e.g. scenario.duration_s=60 (repeatable)")
+      ->check(key_value_validator())
+      ->allow_extra_args(false);
+  c.seed = app.add_option("--seed", c.seed_value, seed_help)->check(whole_number_validator());
+  app.add_flag("--force", force, "replace DIR even if it is a folder hins-sim did not write");
+}
+
 RunArgs parse_run_args(const std::vector<std::string>& args) {
   RunArgs a;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& o = args[i];
-    if (o == "--out") a.out = value_of(args, i);
-    else if (o == "--set") { a.sets.push_back(value_of(args, i)); check_set(a.sets.back()); }
-    else if (o == "--seed") a.seed = parse_seed(value_of(args, i));
-    else if (o == "--no-plots") a.plots = false;
-    else if (o == "--force") a.force = true;
-    else if (o.rfind("--", 0) == 0) throw UsageError("run: unknown option " + o);
-    else if (a.scenario.empty()) a.scenario = o;
-    else throw UsageError("run: unexpected argument '" + o + "' (one SCENARIO only)");
-  }
-  if (a.scenario.empty()) throw UsageError("run: SCENARIO is missing");
-  if (a.out.empty()) throw UsageError("run: --out DIR is missing");
+  CLI::App app("Flies SCENARIO in host simulation: logs, plots and summary.json into DIR (docs/file-formats.md).",
+               "hins-sim run");
+  app.add_option("SCENARIO", a.scenario, "a TOML file, or the name of one in host_sim/scenarios (hins-sim scenarios)")
+      ->required();
+  app.add_option("--out", a.out, "output folder: replaced only if empty or an earlier hins-sim output")->required();
+  CommonOptions c;
+  add_common_options(app, a.sets, a.force, a.quiet, c, "the run's seed instead of the scenario's scenario.seed");
+  bool no_plots = false;
+  app.add_flag("--no-plots", no_plots, "write no PNG plots (no gnuplot needed)");
+  parse_command_line(app, "run", args);
+  if (c.seed->count()) a.seed = c.seed_value;
+  a.plots = !no_plots;
   return a;
 }
 
 ReplayArgs parse_replay_args(const std::vector<std::string>& args) {
   ReplayArgs a;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& o = args[i];
-    if (o == "--sensors") a.sensors = value_of(args, i);
-    else if (o == "--gnss") a.gnss = value_of(args, i);
-    else if (o == "--alt") a.alt = value_of(args, i);
-    else if (o == "--truth") a.truth = value_of(args, i);
-    else if (o == "--config") a.config = value_of(args, i);
-    else if (o == "--out") a.out = value_of(args, i);
-    else if (o == "--set") { a.sets.push_back(value_of(args, i)); check_set(a.sets.back()); }
-    else if (o == "--seed") a.seed = parse_seed(value_of(args, i));
-    else if (o == "--force") a.force = true;
-    else throw UsageError("replay: unknown argument " + o);
-  }
-  if (a.sensors.empty()) throw UsageError("replay: --sensors FILE is missing");
-  if (a.config.empty()) throw UsageError("replay: --config SCENARIO is missing");
-  if (a.out.empty()) throw UsageError("replay: --out DIR is missing");
+  CLI::App app("Flies the firmware on recorded logs (a run's own reproduce it byte for byte).", "hins-sim replay");
+  app.add_option("--sensors", a.sensors, "sensors.csv[.gz]: one sample per cycle")->required();
+  std::string gnss, alt, truth;
+  CLI::Option* gnss_opt = app.add_option("--gnss", gnss, "gnss.csv[.gz]: the decoded fixes");
+  CLI::Option* alt_opt = app.add_option("--alt", alt, "alt.csv[.gz]: the altimeter samples");
+  CLI::Option* truth_opt = app.add_option("--truth", truth, "truth.csv[.gz]: judge the replay (errors_<channel>.csv)");
+  app.add_option("--config", a.config, "the SCENARIO the recording was flown with (its firmware configuration)")
+      ->required();
+  app.add_option("--out", a.out, "output folder: replaced only if empty or an earlier hins-sim output")->required();
+  CommonOptions c;
+  add_common_options(app, a.sets, a.force, a.quiet, c,
+                     "the recorded run's --seed, if it had one: it draws the same launcher-survey error");
+  parse_command_line(app, "replay", args);
+  if (gnss_opt->count()) a.gnss = gnss;
+  if (alt_opt->count()) a.alt = alt;
+  if (truth_opt->count()) a.truth = truth;
+  if (c.seed->count()) a.seed = c.seed_value;
   return a;
+}
+
+void parse_scenarios_args(const std::vector<std::string>& args) {
+  CLI::App app("Lists the built-in scenarios (host_sim/scenarios), a name and a description each.", "hins-sim scenarios");
+  parse_command_line(app, "scenarios", args);
 }
 
 int command_run(const RunArgs& a) {
@@ -102,7 +117,7 @@ int command_run(const RunArgs& a) {
   const AlignmentSurveyError survey = draw_alignment_survey_error(s.alignment_survey, s.seed);
   LockstepRunner runner(surveyed_firmware_config(s.firmware, survey), s.cost_model, flight, logs, flight.device_setup(),
                         flight.gnss_receiver_setup());
-  const LockstepResult r = runner.run();
+  const LockstepResult r = run_with_progress(runner, a.quiet, "hins-sim run " + s.name, s.trajectory.duration_s);
   const SummaryContext ctx{s.name, "run", s.seed, to_string(s.sensor_source)};
   nlohmann::ordered_json j = summary_json(ctx, r);
   j["overrides"] = a.sets;
@@ -127,7 +142,7 @@ int command_replay(const ReplayArgs& a) {
   // The run navigated with the launcher survey its scenario and seed draw; so does its replay.
   const AlignmentSurveyError survey = draw_alignment_survey_error(s.alignment_survey, s.seed);
   LockstepRunner runner(surveyed_firmware_config(s.firmware, survey), s.cost_model, flight, logs);
-  const LockstepResult r = runner.run();
+  const LockstepResult r = run_with_progress(runner, a.quiet, "hins-sim replay " + a.sensors, std::nullopt);
   const SummaryContext ctx{s.name, "replay", s.seed, "replay"};
   nlohmann::ordered_json j = summary_json(ctx, r);
   j["overrides"] = a.sets;

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "hins/sim/accelerometer_chips.hpp"
+#include "hins/sim/command_line.hpp"
 #include "hins/sim/design_plots.hpp"
 #include "hins/sim/input_error.hpp"
 #include "hins/sim/number_text.hpp"
@@ -18,15 +19,10 @@ namespace {
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-const std::string& value_of(const std::vector<std::string>& args, std::size_t& i) {
-  if (i + 1 >= args.size()) throw InputError("design: option " + args[i] + " needs a value");
-  return args[++i];
-}
-
 double number(const std::string& option, const std::string& text, bool zero_allowed) {
   const std::optional<double> v = parse_number(text);
   if (!v || !std::isfinite(*v) || *v < 0 || (*v == 0 && !zero_allowed))
-    throw InputError("design: " + option + " " + text + ": must be a finite number " + (zero_allowed ? ">= 0" : "> 0"));
+    throw UsageError("design: " + option + " " + text + ": must be a finite number " + (zero_allowed ? ">= 0" : "> 0"));
   return *v;
 }
 
@@ -34,7 +30,7 @@ std::uint64_t whole(const std::string& option, const std::string& text, std::uin
   std::uint64_t v = 0;
   const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || p != text.data() + text.size() || v < min)
-    throw InputError("design: " + option + " " + text + ": must be an integer >= " + std::to_string(min));
+    throw UsageError("design: " + option + " " + text + ": must be an integer >= " + std::to_string(min));
   return v;
 }
 
@@ -73,26 +69,40 @@ const std::vector<double>& requirement_errors_radps() {
 
 DesignArgs parse_design_args(const std::vector<std::string>& args) {
   DesignArgs a;
-  bool has_rho = false, has_da = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& o = args[i];
-    if (o == "--rho") a.arm_m = number(o, value_of(args, i), false), has_rho = true;
-    else if (o == "--accel-error") a.accel_error_mps2 = number(o, value_of(args, i), false), has_da = true;
-    else if (o == "--omega") append_rates(value_of(args, i), a.omegas_dps);
-    else if (o == "--eta") a.eta_m = number(o, value_of(args, i), true);
-    else if (o == "--epsilon") a.epsilon_rad = number(o, value_of(args, i), true);
-    else if (o == "--wO") a.f_O_mps2 = number(o, value_of(args, i), true);
-    else if (o == "--domega") a.domega_dps2 = number(o, value_of(args, i), true);
-    else if (o == "--json") a.json = true;
-    else if (o == "--plots") a.plots_dir = value_of(args, i);
-    else if (o == "--monte-carlo") a.monte_carlo_trials = static_cast<int>(whole(o, value_of(args, i), 1));
-    else if (o == "--seed") a.seed = whole(o, value_of(args, i), 0);
-    else throw InputError("design: unknown option " + o + " (see hins-sim design --rho R --accel-error DA ...)");
+  CLI::App app("ABINS design: the error bounds of eqs. (8)-(10) for an arm length and an accelerometer error "
+               "(docs/abins.md).",
+               "hins-sim design");
+  // Values are read as text and checked below, so that each message names the option, the
+  // value and what is allowed in the project's words.
+  std::string rho, da, eta, epsilon, wO, domega, plots_dir, trials, seed;
+  std::vector<std::string> omegas;
+  app.add_option("--rho", rho, "arm length R, m")->required();
+  app.add_option("--accel-error", da, "accelerometer maximal error, m/s^2")->required();
+  app.add_option("--omega", omegas, "spin rates, deg/s (repeat it, or a comma list; default 100,360,720,1080,1800)")
+      ->allow_extra_args(false);
+  CLI::Option* eta_opt = app.add_option("--eta", eta, "accelerometer placement error, m (eq. 10)");
+  CLI::Option* eps_opt = app.add_option("--epsilon", epsilon, "axis angle error, rad (eq. 10)");
+  CLI::Option* wO_opt = app.add_option("--wO", wO, "specific force at O, m/s^2 (default 9.80665)");
+  CLI::Option* domega_opt = app.add_option("--domega", domega, "angular acceleration, deg/s^2 (default 0)");
+  app.add_flag("--json", a.json, "print JSON instead of text");
+  CLI::Option* plots = app.add_option("--plots", plots_dir, "write PNG figures into DIR");
+  CLI::Option* mc = app.add_option("--monte-carlo", trials, "check the bounds by N random trials (<= 100000)");
+  CLI::Option* seed_opt = app.add_option("--seed", seed, "seed of the Monte-Carlo (default 1)");
+  parse_command_line(app, "design", args);
+  a.arm_m = number("--rho", rho, false);
+  a.accel_error_mps2 = number("--accel-error", da, false);
+  for (const std::string& w : omegas) append_rates(w, a.omegas_dps);
+  if (eta_opt->count()) a.eta_m = number("--eta", eta, true);
+  if (eps_opt->count()) a.epsilon_rad = number("--epsilon", epsilon, true);
+  if (wO_opt->count()) a.f_O_mps2 = number("--wO", wO, true);
+  if (domega_opt->count()) a.domega_dps2 = number("--domega", domega, true);
+  if (plots->count()) a.plots_dir = plots_dir;
+  if (mc->count()) {
+    const std::uint64_t n = whole("--monte-carlo", trials, 1);
+    if (n > 100000) throw UsageError("design: --monte-carlo " + trials + ": must be <= 100000");
+    a.monte_carlo_trials = static_cast<int>(n);
   }
-  if (!has_rho) throw InputError("design: --rho R (arm length, m) is missing");
-  if (!has_da) throw InputError("design: --accel-error DA (accelerometer maximal error, m/s^2) is missing");
-  if (a.monte_carlo_trials && *a.monte_carlo_trials > 100000)
-    throw InputError("design: --monte-carlo " + std::to_string(*a.monte_carlo_trials) + ": must be <= 100000");
+  if (seed_opt->count()) a.seed = whole("--seed", seed, 0);
   if (a.omegas_dps.empty()) a.omegas_dps = {100, 360, 720, 1080, 1800};
   return a;
 }

@@ -124,6 +124,7 @@ LockstepResult LockstepRunner::run() {
     host_total_us += wall_us;
     r.host_max_cycle_us = std::max(r.host_max_cycle_us, wall_us);
     ++r.cycles;
+    if (progress_ && k % kProgressCycles == 0) progress_(t_us);
 
     for (const hal::CanFrame& f : can.take_sent()) logs_.can_frame(f);
     const app::NavOutput& out = firmware->output();

@@ -12,6 +12,7 @@
 #include "hins/sim/calibration_file.hpp"
 #include "hins/roll/roll_correction_config.hpp"
 #include "hins/sim/config_document.hpp"
+#include "hins/sim/data_dir.hpp"
 #include "hins/sim/scenario_catalog.hpp"
 
 namespace hins::sim {
@@ -24,10 +25,7 @@ constexpr double kDegPerHour = kDeg / 3600.0;
 constexpr double kBig = 1e9;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::filesystem::path scenario_dir() {
-  if (const char* env = std::getenv("HINS_SCENARIO_DIR")) return env;
-  return HINS_SCENARIO_DIR;
-}
+std::filesystem::path scenario_dir() { return data_dir("HINS_SCENARIO_DIR", "scenarios", HINS_SCENARIO_DIR); }
 
 Eigen::Vector3d scaled(const Eigen::Vector3d& v, double unit) { return v / unit; }
 

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "hins/sim/candump.hpp"
+#include "hins/sim/command_line.hpp"
 #include "hins/sim/csv.hpp"
 #include "hins/sim/dbc_text.hpp"
 #include "hins/sim/input_error.hpp"
@@ -40,46 +41,31 @@ struct Options {
   std::string log, iface, csv;
   bool once = false;
   std::optional<double> duration_s;
-};
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  bool print_dbc = false, print_frame_table = false;
+  std::vector<std::string> command;  // --command NAME SEQ [ARG]
 };
 
 Options parse(const std::vector<std::string>& args) {
   Options o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--csv") {
-      o.csv = value();
-    } else if (a == "--once") {
-      o.once = true;
-    } else if (a == "--duration") {
-      const std::string& v = value();
-      std::size_t used = 0;
-      double d = 0;
-      try {
-        d = std::stod(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v.size() || !(d > 0)) throw UsageError("--duration " + v + ": expected seconds > 0");
-      o.duration_s = d;
-    } else if (a == "-i" || a == "--iface") {
-      o.iface = value();
-    } else if (a.size() > 1 && a[0] == '-' && a != "-") {
-      throw UsageError("unknown option " + a);
-    } else if (o.log.empty()) {
-      o.log = a;
-    } else {
-      throw UsageError("more than one log: " + o.log + ", " + a);
-    }
-  }
-  if (o.log.empty() == o.iface.empty()) throw UsageError("give one candump log or one interface (-i)");
+  CLI::App app("Decodes hins CAN telemetry (docs/telemetry.md) from a candump log or live from SocketCAN.", "hins-tlm");
+  app.footer(kUsage);
+  app.add_option("LOG", o.log, "candump log to decode ('-': standard input)");
+  app.add_option("-i,--iface", o.iface, "decode live from this SocketCAN interface");
+  app.add_option("--csv", o.csv, "write the selected solution, one row per cycle");
+  app.add_flag("--once", o.once, "print the status once at the end instead of refreshing the screen");
+  double duration = 0;
+  CLI::Option* dur = app.add_option("--duration", duration, "live: stop after S seconds")->check(positive_number_validator());
+  CLI::Option* dbc = app.add_flag("--print-dbc", o.print_dbc, "print the DBC file of the telemetry");
+  CLI::Option* table = app.add_flag("--print-frame-table", o.print_frame_table, "print the frame table (Markdown)");
+  CLI::Option* command =
+      app.add_option("--command", o.command, "NAME SEQ [ARG]: print a command frame for cansend")->expected(2, 3);
+  for (CLI::Option* a : {dbc, table, command})
+    for (CLI::Option* b : {dbc, table, command})
+      if (a != b) a->excludes(b);
+  parse_command_line(app, "hins-tlm", args);
+  if (dur->count()) o.duration_s = duration;
+  if (o.print_dbc || o.print_frame_table || !o.command.empty()) return o;
+  if (o.log.empty() == o.iface.empty()) throw UsageError("hins-tlm: give one candump log or one interface (-i)");
   return o;
 }
 
@@ -90,21 +76,20 @@ std::uint64_t parse_number(const std::string& what, const std::string& text, std
   std::uint64_t v = 0;
   const auto [p, ec] = std::from_chars(first, text.data() + text.size(), v, hex ? 16 : 10);
   if (text.empty() || ec != std::errc() || p != text.data() + text.size() || v > max)
-    throw UsageError(what + " " + text + ": expected a number 0.." + std::to_string(max));
+    throw UsageError("hins-tlm: " + what + " " + text + ": expected a number 0.." + std::to_string(max));
   return v;
 }
 
 // --command NAME SEQ [ARG]: the COMMAND frame as cansend takes it (ID#DATA).
 std::string command_frame(const std::vector<std::string>& args) {
-  if (args.size() < 3 || args.size() > 4) throw UsageError("--command needs NAME SEQ [ARG]");
   std::optional<telemetry::CommandCode> code;
   for (const auto c : {telemetry::CommandCode::start_alignment, telemetry::CommandCode::reset,
                        telemetry::CommandCode::set_mode})
-    if (args[1] == telemetry::to_string(c)) code = c;
-  if (!code) throw UsageError("--command " + args[1] + ": expected start_alignment, reset or set_mode");
-  telemetry::Command c{*code, static_cast<std::uint8_t>(parse_number("SEQ", args[2], 255)),
+    if (args[0] == telemetry::to_string(c)) code = c;
+  if (!code) throw UsageError("hins-tlm: --command " + args[0] + ": expected start_alignment, reset or set_mode");
+  telemetry::Command c{*code, static_cast<std::uint8_t>(parse_number("SEQ", args[1], 255)),
                        *code == telemetry::CommandCode::reset ? telemetry::kResetKey : 0u};
-  if (args.size() == 4) c.argument = static_cast<std::uint32_t>(parse_number("ARG", args[3], 0xFFFFFFFFu));
+  if (args.size() == 3) c.argument = static_cast<std::uint32_t>(parse_number("ARG", args[2], 0xFFFFFFFFu));
   return format_cansend_frame(telemetry::encode_command(c));
 }
 
@@ -224,29 +209,28 @@ void run_live(const Options& o, std::ostream& out, bool refresh) {
 
 int run_tlm(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err,
             bool refresh_screen) {
-  if (args.size() == 1 && (args[0] == "-h" || args[0] == "--help")) {
-    out << kUsage;
-    return 0;
-  }
-  if (args.size() == 1 && args[0] == "--print-dbc") {
-    out << dbc_text();
-    return 0;
-  }
-  if (args.size() == 1 && args[0] == "--print-frame-table") {
-    out << frame_table_markdown();
-    return 0;
-  }
   try {
-    if (!args.empty() && args[0] == "--command") {
-      out << command_frame(args) << '\n';
+    const Options o = parse(args);
+    if (o.print_dbc) {
+      out << dbc_text();
       return 0;
     }
-    const Options o = parse(args);
+    if (o.print_frame_table) {
+      out << frame_table_markdown();
+      return 0;
+    }
+    if (!o.command.empty()) {
+      out << command_frame(o.command) << '\n';
+      return 0;
+    }
     if (o.iface.empty()) run_log(o, in, out, refresh_screen);
     else run_live(o, out, refresh_screen);
     return 0;
+  } catch (const HelpRequested& h) {
+    out << h.what();
+    return 0;
   } catch (const UsageError& e) {
-    err << "hins-tlm: " << e.what() << '\n' << kUsage;
+    err << e.what() << " (hins-tlm --help)\n";
     return 2;
   } catch (const InputError& e) {  // bad input: 2, as for hins-sim
     err << "hins-tlm: " << e.what() << '\n';

@@ -1,6 +1,5 @@
 #include "hins/sim/calibrate_command.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -11,6 +10,7 @@
 #include "hins/sim/atomic_output_dir.hpp"
 #include "hins/sim/calibration_file.hpp"
 #include "hins/sim/calibration_session.hpp"
+#include "hins/sim/command_line.hpp"
 #include "hins/sim/csv.hpp"
 #include "hins/sim/input_error.hpp"
 #include "hins/sim/table1_study.hpp"
@@ -23,7 +23,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct CalibrateArgs {
-  enum class Mode { simulate, log, observability, table1, programs, help } mode = Mode::simulate;
+  enum class Mode { simulate, log, observability, table1, programs } mode = Mode::simulate;
   std::vector<std::string> programs;
   std::string log, out;
   std::vector<std::string> sets;
@@ -32,56 +32,51 @@ struct CalibrateArgs {
   bool force = false;  // --force: replace --out DIR even if hins-sim did not write it
 };
 
-[[noreturn]] void usage(const std::string& problem) {
-  throw InputError("calibrate: " + problem + " (hins-sim calibrate --help)");
-}
-
-const std::string& value_of(const std::vector<std::string>& args, std::size_t& i) {
-  if (i + 1 >= args.size()) usage("option " + args[i] + " needs a value");
-  return args[++i];
-}
-
-std::uint64_t parse_count(const std::string& option, const std::string& s) {
-  std::uint64_t v = 0;
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size()) usage(option + " " + s + ": expected a non-negative integer");
-  return v;
-}
+[[noreturn]] void usage(const std::string& problem) { throw UsageError("calibrate: " + problem); }
 
 CalibrateArgs parse(const std::vector<std::string>& args) {
   CalibrateArgs a;
-  bool mode_set = false;
-  const auto set_mode = [&](CalibrateArgs::Mode m, const std::string& o) {
-    if (mode_set) usage(o + ": only one of --log, --observability, --table1, --programs, --help");
-    a.mode = m;
-    mode_set = true;
-  };
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& o = args[i];
-    if (o == "--program") a.programs.push_back(value_of(args, i));
-    else if (o == "--out") a.out = value_of(args, i);
-    else if (o == "--force") a.force = true;
-    else if (o == "--log") { set_mode(CalibrateArgs::Mode::log, o); a.log = value_of(args, i); }
-    else if (o == "--observability") set_mode(CalibrateArgs::Mode::observability, o);
-    else if (o == "--table1") set_mode(CalibrateArgs::Mode::table1, o);
-    else if (o == "--programs") set_mode(CalibrateArgs::Mode::programs, o);
-    else if (o == "--help" || o == "-h") set_mode(CalibrateArgs::Mode::help, o);
-    else if (o == "--noise-class") a.sets.push_back("module.noise_class=" + value_of(args, i));
-    else if (o == "--duration") a.sets.push_back("program.duration_s=" + value_of(args, i));
-    else if (o == "--seed") a.seed = parse_count(o, value_of(args, i));
-    else if (o == "--runs") a.runs = static_cast<int>(parse_count(o, value_of(args, i)));
-    else if (o == "--set") {
-      a.sets.push_back(value_of(args, i));
-      if (a.sets.back().find('=') == std::string::npos || a.sets.back().front() == '=')
-        usage("--set " + a.sets.back() + ": expected key.path=value");
-    } else usage("unknown argument '" + o + "'");
-  }
-  if (a.mode == CalibrateArgs::Mode::help) return a;
+  CLI::App app("Turntable calibration of the accelerometer block (docs/calibration.md).", "hins-sim calibrate");
+  app.footer(std::string("Forms:\n") + calibrate_usage());
+  app.add_option("--program", a.programs, "motion program: a built-in name (--programs) or a TOML file")
+      ->allow_extra_args(false);
+  app.add_option("--out", a.out, "output folder: replaced only if empty or an earlier hins-sim output");
+  app.add_flag("--force", a.force, "replace --out DIR even if hins-sim did not write it");
+  CLI::Option* log = app.add_option("--log", a.log, "calibrate a recorded turntable log instead of a simulation");
+  bool observability_on = false, table1_on = false, programs_on = false;
+  CLI::Option* observability = app.add_flag("--observability", observability_on,
+                                            "print what the program would determine, to which 1-sigma");
+  CLI::Option* table1 = app.add_flag("--table1", table1_on, "the seed's Table 1 beside a Monte-Carlo of each program");
+  CLI::Option* programs = app.add_flag("--programs", programs_on, "list the built-in motion programs");
+  std::string noise_class, duration;
+  CLI::Option* noise = app.add_option("--noise-class", noise_class, "accelerometer noise class")
+                           ->check(CLI::IsMember({"low", "medium", "high", "board"}));
+  CLI::Option* dur = app.add_option("--duration", duration, "program duration, s (program.duration_s)");
+  std::uint64_t seed = 0, runs = 20;
+  CLI::Option* seed_opt = app.add_option("--seed", seed, "seed of the simulation (first seed of --table1)")
+                                 ->check(whole_number_validator());
+  app.add_option("--runs", runs, "--table1: seeded runs per class and program")->check(whole_number_validator())
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--set", a.sets, "override a program key (repeatable)")
+      ->check(key_value_validator())
+      ->allow_extra_args(false);
+  const std::vector<CLI::Option*> modes{log, observability, table1, programs};
+  for (CLI::Option* m : modes)
+    for (CLI::Option* n : modes)
+      if (m != n) m->excludes(n);
+  parse_command_line(app, "calibrate", args);
+  if (log->count()) a.mode = CalibrateArgs::Mode::log;
+  if (observability->count()) a.mode = CalibrateArgs::Mode::observability;
+  if (table1->count()) a.mode = CalibrateArgs::Mode::table1;
+  if (programs->count()) a.mode = CalibrateArgs::Mode::programs;
+  if (noise->count()) a.sets.insert(a.sets.begin(), "module.noise_class=" + noise_class);
+  if (dur->count()) a.sets.insert(a.sets.begin(), "program.duration_s=" + duration);
+  if (seed_opt->count()) a.seed = seed;
+  a.runs = static_cast<int>(runs);
   const bool needs_program = a.mode != CalibrateArgs::Mode::table1 && a.mode != CalibrateArgs::Mode::programs;
   if (needs_program && a.programs.size() != 1) usage("give exactly one --program NAME|FILE");
   const bool needs_out = a.mode == CalibrateArgs::Mode::simulate || a.mode == CalibrateArgs::Mode::log;
   if (needs_out && a.out.empty()) usage("--out DIR is missing");
-  if (a.mode == CalibrateArgs::Mode::table1 && a.runs < 1) usage("--runs must be at least 1");
   return a;
 }
 
@@ -197,9 +192,6 @@ const char* calibrate_usage() {
 int command_calibrate(const std::vector<std::string>& args) {
   const CalibrateArgs a = parse(args);
   switch (a.mode) {
-    case CalibrateArgs::Mode::help:
-      std::cout << "usage:" << (calibrate_usage() + 6);
-      return 0;
     case CalibrateArgs::Mode::programs:
       for (const auto& [name, description] : list_programs()) std::cout << name << "  " << description << "\n";
       return 0;

@@ -8,6 +8,7 @@
 
 #include "hins/nav/earth_model.hpp"
 #include "hins/sim/config_document.hpp"
+#include "hins/sim/data_dir.hpp"
 #include "hins/sim/input_error.hpp"
 
 namespace hins::sim {
@@ -16,10 +17,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kBig = 1e9;
 
-std::filesystem::path program_dir() {
-  if (const char* env = std::getenv("HINS_PROGRAM_DIR")) return env;
-  return HINS_PROGRAM_DIR;
-}
+std::filesystem::path program_dir() { return data_dir("HINS_PROGRAM_DIR", "turntable-programs", HINS_PROGRAM_DIR); }
 
 AxisProgram parse_axis(ConfigTable t) {
   AxisProgram a;

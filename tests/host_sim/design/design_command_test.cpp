@@ -11,29 +11,46 @@
 #include "hins/sim/design_plots.hpp"
 #include "hins/sim/input_error.hpp"
 #include "hins/test/scratch_dir.hpp"
-#include "hins/test/input_error_message.hpp"
+#include "hins/sim/usage_error.hpp"
 
 namespace hins::sim {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
+// The UsageError's message for a bad command line ("(no error)" if it is accepted).
 std::string error_of(const std::vector<std::string>& args) {
-  return hins::test::input_error([&] { parse_design_args(args); });
+  try {
+    parse_design_args(args);
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "(no error)";
 }
 
-TEST(AbinsDesignCommand, BadInputIsOneLineNamingTheOption) {
+TEST(AbinsDesignCommand, BadCommandLineIsOneLineNamingTheOption) {
   EXPECT_EQ(error_of({"--rho", "0.4", "--accel-error", "5e-5", "--bogus"}),
-            "design: unknown option --bogus (see hins-sim design --rho R --accel-error DA ...)");
-  EXPECT_EQ(error_of({"--accel-error", "5e-5"}), "design: --rho R (arm length, m) is missing");
-  EXPECT_EQ(error_of({"--rho", "0.4"}), "design: --accel-error DA (accelerometer maximal error, m/s^2) is missing");
+            "design: The following argument was not expected: --bogus");
+  EXPECT_EQ(error_of({"--accel-error", "5e-5"}), "design: --rho is required");
+  EXPECT_EQ(error_of({"--rho", "0.4"}), "design: --accel-error is required");
   EXPECT_EQ(error_of({"--rho", "-1", "--accel-error", "5e-5"}), "design: --rho -1: must be a finite number > 0");
   EXPECT_EQ(error_of({"--rho", "0.4", "--accel-error", "5e-5", "--omega", "100,x"}),
             "design: --omega x: must be a finite number > 0");
   EXPECT_EQ(error_of({"--rho", "0.4", "--accel-error", "5e-5", "--monte-carlo", "0"}),
             "design: --monte-carlo 0: must be an integer >= 1");
-  EXPECT_EQ(error_of({"--rho", "0.4", "--accel-error"}), "design: option --accel-error needs a value");
-  EXPECT_THROW(command_design({"--rho", "0.4"}), InputError);
+  EXPECT_EQ(error_of({"--rho", "0.4", "--accel-error", "5e-5", "--monte-carlo", "100001"}),
+            "design: --monte-carlo 100001: must be <= 100000");
+  EXPECT_EQ(error_of({"--rho", "0.4", "--accel-error"}), "design: --accel-error: 1 required TEXT missing");
+  EXPECT_THROW(command_design({"--rho", "0.4"}), UsageError);
+}
+
+TEST(AbinsDesignCommand, HelpIsTheOptionsText) {
+  try {
+    parse_design_args({"--help"});
+    FAIL() << "no help";
+  } catch (const HelpRequested& h) {
+    EXPECT_NE(std::string(h.what()).find("--accel-error"), std::string::npos) << h.what();
+  }
 }
 
 TEST(AbinsDesignCommand, RatesComeRepeatedOrAsListsWithDefaultsOtherwise) {

@@ -7,6 +7,7 @@
 #include "hins/sim/input_error.hpp"
 #include "turntable_test_setup.hpp"
 #include "hins/test/scratch_dir.hpp"
+#include "hins/sim/usage_error.hpp"
 #include "hins/test/input_error_message.hpp"
 
 namespace hins::sim {
@@ -54,9 +55,15 @@ TEST(TurntableCommand, SimulatesCalibratesAndWritesWhatTheReadersAccept) {
   EXPECT_EQ(from_log.info.source, "log " + (dir / "turntable.csv").string());
 }
 
+// The one-line message of a bad command line (UsageError) or bad input (InputError).
 std::string error_of(const std::vector<std::string>& args) {
   testing::internal::CaptureStdout();
-  const std::string message = hins::test::input_error([&] { command_calibrate(args); });
+  std::string message;
+  try {
+    message = hins::test::input_error([&] { command_calibrate(args); });
+  } catch (const UsageError& e) {
+    message = e.what();
+  }
   testing::internal::GetCapturedStdout();
   return message;
 }
@@ -70,10 +77,10 @@ TEST(TurntableCommand, RefusesAProgramThatCannotSeeAndBadArguments) {
       {{"--program", "single-axis", "--duration", "10", "--out", out}, "program 'single-axis' cannot see"},
       {{"--program", "seed-simple"}, "calibrate: --out DIR is missing"},
       {{"--out", out}, "calibrate: give exactly one --program NAME|FILE"},
-      {{"--program", "seed-simple", "--out", out, "--seed", "x"}, "--seed x: expected a non-negative integer"},
-      {{"--program", "seed-simple", "--out", out, "--noise-class", "loud"}, "must be one of"},
-      {{"--table1", "--log", "f"}, "only one of --log, --observability, --table1, --programs, --help"},
-      {{"--program", "seed-simple", "--frobnicate"}, "unknown argument '--frobnicate'"},
+      {{"--program", "seed-simple", "--out", out, "--seed", "x"}, "--seed: x: expected a non-negative integer"},
+      {{"--program", "seed-simple", "--out", out, "--noise-class", "loud"}, "--noise-class: loud not in {low,medium,high,board}"},
+      {{"--table1", "--log", "f"}, "calibrate: --log excludes --table1"},
+      {{"--program", "seed-simple", "--frobnicate"}, "calibrate: The following argument was not expected: --frobnicate"},
   };
   for (const auto& c : cases) {
     const std::string e = error_of(c.args);
@@ -83,11 +90,15 @@ TEST(TurntableCommand, RefusesAProgramThatCannotSeeAndBadArguments) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
-TEST(TurntableCommand, PrintsItsUsage) {
-  testing::internal::CaptureStdout();
-  EXPECT_EQ(command_calibrate({"--help"}), 0);
-  const std::string printed = testing::internal::GetCapturedStdout();
-  EXPECT_EQ(printed.rfind("usage: hins-sim calibrate --program NAME|FILE --out DIR", 0), 0u) << printed;
+TEST(TurntableCommand, HelpListsTheOptionsAndTheForms) {
+  try {
+    command_calibrate({"--help"});
+    FAIL() << "no help";
+  } catch (const HelpRequested& h) {
+    const std::string printed = h.what();
+    EXPECT_NE(printed.find("Usage: hins-sim calibrate [OPTIONS]"), std::string::npos) << printed;
+    EXPECT_NE(printed.find("hins-sim calibrate --program NAME|FILE --out DIR"), std::string::npos) << printed;
+  }
   EXPECT_NE(std::string(calibrate_usage()).find("--table1"), std::string::npos);
 }
 

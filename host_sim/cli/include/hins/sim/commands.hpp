@@ -1,16 +1,13 @@
 #pragma once
 // The hins-sim subcommands, separate from main() so that tests can drive them.
+#include <cstdint>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace hins::sim {
+#include "hins/sim/command_line.hpp"  // UsageError, HelpRequested
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace hins::sim {
 
 struct RunArgs {
   std::string scenario;
@@ -19,6 +16,7 @@ struct RunArgs {
   std::optional<std::uint64_t> seed;
   bool plots = true;
   bool force = false;  // --force: replace DIR even if hins-sim did not write it
+  bool quiet = false;  // --quiet: no progress line on a terminal
 };
 
 struct ReplayArgs {
@@ -29,10 +27,13 @@ struct ReplayArgs {
   // launcher-survey error the run navigated with, so that the replay reproduces the run.
   std::optional<std::uint64_t> seed;
   bool force = false;
+  bool quiet = false;
 };
 
+// UsageError for a bad command line, HelpRequested for --help.
 RunArgs parse_run_args(const std::vector<std::string>& args);
 ReplayArgs parse_replay_args(const std::vector<std::string>& args);
+void parse_scenarios_args(const std::vector<std::string>& args);
 
 int command_run(const RunArgs& a);
 int command_replay(const ReplayArgs& a);

@@ -28,7 +28,8 @@ struct DesignArgs {
   std::uint64_t seed = 1;
 };
 
-// Throws InputError with one line naming the option, the value and what is allowed.
+// Throws UsageError with one line naming the option, the value and what is allowed;
+// HelpRequested for --help.
 DesignArgs parse_design_args(const std::vector<std::string>& args);
 
 struct DesignRateRow {

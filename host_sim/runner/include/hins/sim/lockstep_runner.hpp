@@ -5,6 +5,7 @@
 // simulated clock to the tick, runs the firmware's cycle with heap allocations counted, and
 // logs what went in and what came out.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -102,6 +103,10 @@ class LockstepRunner {
                  std::optional<GnssReceiverSetup> gnss_receiver = std::nullopt);
   // Runs until the provider is exhausted. Throws InputError if the firmware rejects its config.
   LockstepResult run();
+  // Called with the simulated time every kProgressCycles cycles (a progress display; it sees
+  // nothing of the firmware and changes no output).
+  static constexpr std::int64_t kProgressCycles = 500;
+  void on_progress(std::function<void(std::int64_t t_us)> f) { progress_ = std::move(f); }
 
  private:
   app::FirmwareConfig fw_;
@@ -110,6 +115,7 @@ class LockstepRunner {
   RunLogs& logs_;
   std::optional<DeviceBoardSetup> devices_;
   std::optional<GnssReceiverSetup> gnss_receiver_;
+  std::function<void(std::int64_t)> progress_;
 };
 
 NavRow nav_row(const app::ChannelOutput& c, std::int64_t t_us);

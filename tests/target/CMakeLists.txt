@@ -22,7 +22,7 @@ add_test(NAME target_fault_record_and_watchdog_reset
 add_test(NAME target_heap_use_fails_to_link
   COMMAND bash ${_here}/check_heap_link_fails.sh ${_m7} ${PROJECT_SOURCE_DIR} ${_work}/heap_link)
 # Flash <= 256 KiB, static RAM <= 128 KiB, no allocator symbol, 100 Hz stack <= 8 KiB (the
-# issue's budgets). Measured (docs/cortex-m7.md): flash 88.9 KiB, RAM 73.0 KiB, stack 6976 B.
+# issue's budgets), no ground tool. Measured (docs/cortex-m7.md): flash 89.0 KiB, RAM 74.0 KiB, stack 6976 B.
 add_test(NAME target_budgets_mps2_an500
   COMMAND python3 ${_here}/check_budgets.py --elf ${_replay} --objects ${_m7}
           --root _ZN4hins3app11FirmwareApp9run_cycleERKNS_3hal10TickResultE --caller hins_main

@@ -2,6 +2,8 @@
 """The Cortex-M7 image budgets (docs/cortex-m7.md), printed and checked:
   - flash (.text + .ARM.exidx + .data's load image) <= 256 KiB and static RAM (.data + .bss +
     .noinit + the stack) <= 128 KiB, from arm-none-eabi-size -A;
+  - no ground tool in the image (the turntable calibrator: ChannelEstimator, ModuleCalibrator,
+    the observability check, the table kinematics), from the demangled symbols;
   - no allocator or C++ runtime support symbol (malloc, free, calloc, realloc, _sbrk,
     operator new, __cxa_*) in the image, from arm-none-eabi-nm (the only operator delete is the
     platform's trap, platform/cortex-m7/common/src/runtime.cpp);
@@ -29,6 +31,8 @@ import sys
 
 FORBIDDEN = re.compile(r"^(malloc|free|calloc|realloc|_malloc_r|_free_r|_calloc_r|_realloc_r|_sbrk|_sbrk_r|"
                        r"_Znwj|_Znaj|_ZnwjRKSt9nothrow_t|_ZnajRKSt9nothrow_t|__cxa_\w+)$")
+GROUND_TOOLS = re.compile(r"hins::calib::(ChannelEstimator|ModuleCalibrator|assess_observability|solve_masked|"
+                          r"module_kinematics|TableMotion|turntable)")
 EXC_FRAME_FP = 26 * 4 + 4  # the exception entry's extended frame with FP state (26 words), aligned to 8
 
 
@@ -168,6 +172,11 @@ def main():
     print(f"allocator / C++ runtime symbols: {', '.join(bad) if bad else 'none'}")
     if bad:
         failures.append("forbidden symbols: " + ", ".join(bad))
+    ground = sorted({l.split(" ", 2)[2] for l in run("arm-none-eabi-nm", "-C", "--defined-only", a.elf).splitlines()
+                     if len(l.split(" ", 2)) == 3 and GROUND_TOOLS.search(l.split(" ", 2)[2])})
+    print(f"ground tools (turntable calibrator): {', '.join(ground[:5]) if ground else 'none'}")
+    if ground:
+        failures.append(f"{len(ground)} ground-tool symbols in a flight image")
 
     if a.root:
         ci_frames, ci_calls = callgraph_info(a.objects)

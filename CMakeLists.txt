@@ -6,14 +6,15 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# What gets built. The OS-free core (hal, firmware, drivers) always; the host simulator and the
-# tests only on a native host build; platform/linux only for a Linux target.
-if(CMAKE_CROSSCOMPILING)
-  set(_hins_native OFF)
+# What gets built. The OS-free core (hal, firmware, drivers) always; host_sim (hins-sim, hins-tlm)
+# and the tests on the host and for a Linux target (cross-built tests run under qemu-user, see
+# toolchain/linux-cross-common.cmake), not for a bare-metal one; platform/linux for Linux.
+if(CMAKE_CROSSCOMPILING AND NOT CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  set(_hins_with_os OFF)
 else()
-  set(_hins_native ON)
+  set(_hins_with_os ON)
 endif()
-option(HINS_BUILD_HOST_SIM "Build host_sim (hins-sim) and the tests" ${_hins_native})
+option(HINS_BUILD_HOST_SIM "Build host_sim (hins-sim, hins-tlm) and the tests" ${_hins_with_os})
 option(HINS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Warnings are errors everywhere in the project's own code.
@@ -49,4 +50,9 @@ if(HINS_BUILD_HOST_SIM)
   enable_testing()
   add_subdirectory(host_sim)
   add_subdirectory(tests)
+endif()
+
+# `cpack` makes the Debian package of a Linux build (hins-fw, hins-tlm, board file, service).
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND HINS_BUILD_HOST_SIM)
+  include(platform/linux/packaging/packaging.cmake)
 endif()

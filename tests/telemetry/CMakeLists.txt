@@ -21,8 +21,9 @@ hins_add_test(tlm_test
 find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(telemetry_dbc_vectors dbc_vectors.cpp)
 target_link_libraries(telemetry_dbc_vectors PRIVATE hins_telemetry nlohmann_json::nlohmann_json)
+hins_host_command(_dbc_vectors telemetry_dbc_vectors)
 add_test(NAME TelemetryDbcAgreement
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dbc_check/run_dbc_check.sh
           ${CMAKE_CURRENT_SOURCE_DIR}/dbc_check ${CMAKE_CURRENT_BINARY_DIR}/dbc_check
-          $<TARGET_FILE:telemetry_dbc_vectors> ${PROJECT_SOURCE_DIR}/docs/telemetry/hins.dbc)
+          ${_dbc_vectors} ${PROJECT_SOURCE_DIR}/docs/telemetry/hins.dbc)
 set_tests_properties(TelemetryDbcAgreement PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

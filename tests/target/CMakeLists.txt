@@ -14,6 +14,9 @@ set(_work ${CMAKE_CURRENT_BINARY_DIR})
 
 # The core's 13 host-free unit suites (60 tests) on the target; exit status = failed tests.
 add_test(NAME target_unit_tests_mps2_an500 COMMAND bash ${_here}/run_qemu.sh ${_unit})
+# The gtest stand-in detects failures: its check image has two failing tests of four (exit 2).
+add_test(NAME target_unit_stand_in_detects_failures
+  COMMAND bash -c "bash '${_here}/run_qemu.sh' '${_m7}/tests/target/unit/hins-target-unit-stand-in-check.elf'; s=$?; [ $s -eq 77 ] && exit 77; [ $s -eq 2 ] || { echo \"exit status $s, expected 2\"; exit 1; }")
 # Fault -> record -> watchdog reset -> the record read after the reset; and an unkicked
 # watchdog (the cycles stop after 100 of a 3 s flight): NMI recorded, then the reset.
 add_test(NAME target_fault_record_and_watchdog_reset
@@ -53,7 +56,7 @@ add_test(NAME target_seed_flight_930s
   COMMAND bash ${_here}/run_seed_flight.sh $<TARGET_FILE:hins-sim> $<TARGET_FILE:hins-m7-pack-flight> ${_m7}
           ${PROJECT_SOURCE_DIR} ${_work}/seed930 930 ${_bounds930} 600000)
 
-set_tests_properties(target_unit_tests_mps2_an500 target_fault_record_and_watchdog_reset target_heap_use_fails_to_link
+set_tests_properties(target_unit_tests_mps2_an500 target_unit_stand_in_detects_failures target_fault_record_and_watchdog_reset target_heap_use_fails_to_link
   target_budgets_mps2_an500
   target_budgets_unit_image target_budgets_stm32h743 target_seed_flight_60s target_seed_flight_930s PROPERTIES
   FIXTURES_REQUIRED cortex_m7_images SKIP_RETURN_CODE 77 LABELS "cross;target" TIMEOUT 600)

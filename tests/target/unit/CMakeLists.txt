@@ -25,3 +25,11 @@ hins_m7_image(hins-target-unit-tests
 target_include_directories(hins-target-unit-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${_t}/nav)
 # M_PI (POSIX) in some suites: glibc shows it to g++ by default, newlib with _DEFAULT_SOURCE.
 target_compile_definitions(hins-target-unit-tests PRIVATE _DEFAULT_SOURCE)
+
+# The stand-in's own check: an image of four tests, two of which must fail (exit status 2).
+hins_m7_image(hins-target-unit-stand-in-check
+  SOURCES unit_main.cpp stand_in_self_test.cpp
+  BOARD hins_m7_mps2
+  LIBS hins_hal
+  LINKER_SCRIPT ${HINS_MPS2_LINKER_SCRIPT})
+target_include_directories(hins-target-unit-stand-in-check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -54,9 +54,10 @@ struct CommonOptions {
   std::uint64_t seed_value = 0;
 };
 
-void add_common_options(CLI::App& app, std::vector<std::string>& sets, bool& force, bool& quiet, CommonOptions& c,
-                        const char* seed_help) {
+void add_common_options(CLI::App& app, std::vector<std::string>& sets, bool& force, bool& quiet, bool& gzip,
+                        CommonOptions& c, const char* seed_help) {
   app.add_flag("--quiet", quiet, "no progress line on the terminal");
+  app.add_flag("--gzip", gzip, "write the inputs, nav_*.csv and fusion.csv as .csv.gz (replay reads them)");
   app.add_option("--set", sets, "override a scenario key, e.g. scenario.duration_s=60 (repeatable)")
       ->check(key_value_validator())
       ->allow_extra_args(false);
@@ -72,7 +73,7 @@ RunArgs parse_run_args(const std::vector<std::string>& args) {
       ->required();
   app.add_option("--out", a.out, "output folder: replaced only if empty or an earlier hins-sim output")->required();
   CommonOptions c;
-  add_common_options(app, a.sets, a.force, a.quiet, c, "the run's seed instead of the scenario's scenario.seed");
+  add_common_options(app, a.sets, a.force, a.quiet, a.gzip, c, "the run's seed instead of the scenario's scenario.seed");
   bool no_plots = false;
   app.add_flag("--no-plots", no_plots, "write no PNG plots (no gnuplot needed)");
   parse_command_line(app, "run", args);
@@ -93,7 +94,7 @@ ReplayArgs parse_replay_args(const std::vector<std::string>& args) {
       ->required();
   app.add_option("--out", a.out, "output folder: replaced only if empty or an earlier hins-sim output")->required();
   CommonOptions c;
-  add_common_options(app, a.sets, a.force, a.quiet, c,
+  add_common_options(app, a.sets, a.force, a.quiet, a.gzip, c,
                      "the recorded run's --seed, if it had one: it draws the same launcher-survey error");
   parse_command_line(app, "replay", args);
   if (gnss_opt->count()) a.gnss = gnss;
@@ -113,7 +114,7 @@ int command_run(const RunArgs& a) {
   if (a.seed) s.seed = *a.seed;
   AtomicOutputDir out(a.out, replace_policy(a.force));
   SimulatedFlight flight(s);
-  RunLogs logs(out.path(), true, false);
+  RunLogs logs(out.path(), true, false, a.gzip);
   const AlignmentSurveyError survey = draw_alignment_survey_error(s.alignment_survey, s.seed);
   LockstepRunner runner(surveyed_firmware_config(s.firmware, survey), s.cost_model, flight, logs, flight.device_setup(),
                         flight.gnss_receiver_setup());
@@ -138,7 +139,7 @@ int command_replay(const ReplayArgs& a) {
   if (a.truth) files.truth = *a.truth;
   RecordedFlight flight(files, s.firmware.cycle_us);  // reads and checks everything before any output
   AtomicOutputDir out(a.out, replace_policy(a.force));
-  RunLogs logs(out.path(), false, flight.has_chip_axes());
+  RunLogs logs(out.path(), false, flight.has_chip_axes(), a.gzip);
   // The run navigated with the launcher survey its scenario and seed draw; so does its replay.
   const AlignmentSurveyError survey = draw_alignment_survey_error(s.alignment_survey, s.seed);
   LockstepRunner runner(surveyed_firmware_config(s.firmware, survey), s.cost_model, flight, logs);

@@ -1,5 +1,7 @@
 #include "hins/sim/csv.hpp"
 
+#include <zlib.h>
+
 #include <stdexcept>
 
 #include "hins/sim/number_text.hpp"
@@ -43,8 +45,14 @@ CsvWriter::CsvWriter(const std::filesystem::path& file, std::vector<std::string>
   for (const auto& c : comment_lines)
     if (c.find_first_of("\r\n") != std::string::npos)
       throw std::invalid_argument(file.string() + ": a comment line holds a line break");
-  out_.open(file, std::ios::binary | std::ios::trunc);
-  if (!out_) throw OutputError(file.string() + ": cannot open for writing");
+  if (file.extension() == ".gz") {
+    gz_ = gzopen(file.c_str(), "wb6");
+    if (!gz_) throw OutputError(file.string() + ": cannot open for writing");
+    gzbuffer(static_cast<gzFile>(gz_), 1 << 16);
+  } else {
+    out_.open(file, std::ios::binary | std::ios::trunc);
+    if (!out_) throw OutputError(file.string() + ": cannot open for writing");
+  }
   for (const auto& c : comment_lines) {
     line_ = "# " + c;
     write_line();
@@ -82,10 +90,26 @@ void CsvWriter::row_with_texts(std::span<const double> values, std::span<const s
 
 void CsvWriter::write_line() {
   line_ += '\n';
+  if (gz_) {
+    if (gzwrite(static_cast<gzFile>(gz_), line_.data(), static_cast<unsigned>(line_.size())) !=
+        static_cast<int>(line_.size()))
+      gz_failed_ = true;
+    return;
+  }
   out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
 }
 
+CsvWriter::~CsvWriter() {
+  if (gz_) gzclose(static_cast<gzFile>(gz_));
+}
+
 void CsvWriter::close() {
+  if (gz_) {
+    const int rc = gzclose(static_cast<gzFile>(gz_));
+    gz_ = nullptr;
+    if (rc != Z_OK || gz_failed_) throw OutputError(file_.string() + ": could not be written completely");
+    return;
+  }
   if (!out_.is_open()) return;  // closed before
   out_.close();
   if (out_.fail()) throw OutputError(file_.string() + ": could not be written completely");

@@ -106,13 +106,20 @@ NavRow nav_row(const app::ChannelOutput& c, std::int64_t t_us) {
   return r;
 }
 
-RunLogs::RunLogs(const std::filesystem::path& dir, bool record_inputs, bool chip_axes)
-    : corrected_(dir / "nav_corrected.csv", columns::nav()),
-      autonomous_(dir / "nav_autonomous.csv", columns::nav()),
-      selected_(dir / "nav_selected.csv", columns::nav()),
+namespace {
+// name.csv, or name.csv.gz with --gzip.
+std::filesystem::path log_file(const std::filesystem::path& dir, const char* name, bool gzip) {
+  return dir / (std::string(name) + (gzip ? ".csv.gz" : ".csv"));
+}
+}  // namespace
+
+RunLogs::RunLogs(const std::filesystem::path& dir, bool record_inputs, bool chip_axes, bool gzip)
+    : corrected_(log_file(dir, "nav_corrected", gzip), columns::nav()),
+      autonomous_(log_file(dir, "nav_autonomous", gzip), columns::nav()),
+      selected_(log_file(dir, "nav_selected", gzip), columns::nav()),
       corrected_err_(dir / "errors_corrected.csv", error_columns()),
       autonomous_err_(dir / "errors_autonomous.csv", error_columns()),
-      fusion_(dir / "fusion.csv", fusion_columns()),
+      fusion_(log_file(dir, "fusion", gzip), fusion_columns()),
       candump_(dir / "telemetry.candump"),
       roll_file_(dir / "roll_corrections.csv"),
       roll_(roll_file_, std::ios::binary | std::ios::trunc),
@@ -121,10 +128,10 @@ RunLogs::RunLogs(const std::filesystem::path& dir, bool record_inputs, bool chip
   roll_ << "t_extremum,t_applied,channel,kind,roll_before_deg,roll_after_deg,innovation_deg,accepted,reason,std_deg,"
            "amplitude_mps2\n";
   if (!record_inputs) return;
-  sensors_.emplace(dir / "sensors.csv", sensors_log_columns(chip_axes));
-  gnss_.emplace(dir / "gnss.csv", gnss_log_columns());
-  alt_.emplace(dir / "alt.csv", columns::alt());
-  truth_.emplace(dir / "truth.csv", columns::truth());
+  sensors_.emplace(log_file(dir, "sensors", gzip), sensors_log_columns(chip_axes));
+  gnss_.emplace(log_file(dir, "gnss", gzip), gnss_log_columns());
+  alt_.emplace(log_file(dir, "alt", gzip), columns::alt());
+  truth_.emplace(log_file(dir, "truth", gzip), columns::truth());
 }
 
 void RunLogs::sample(const sensing::CycleSample& s) {

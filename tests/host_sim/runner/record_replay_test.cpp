@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include <zlib.h>
+
 #include "hins/sim/commands.hpp"
 #include "hins/test/scratch_dir.hpp"
 
@@ -89,6 +91,44 @@ INSTANTIATE_TEST_SUITE_P(Shipped, EveryScenario, ::testing::ValuesIn(shipped_sce
 TEST(RecordReplay, RunSeedGivenToReplayReproducesTheSurveyedRun) {
   // run --seed 7 draws another survey error than the scenario's seed 1; replay --seed 7 the same.
   expect_replay_identical("aircraft-2h", {"scenario.duration_s=40"}, "aircraft_seed7", 7);
+}
+
+// The text inside a gzip file (zlib), to compare with a plain log.
+std::string gunzip(const fs::path& p) {
+  gzFile f = gzopen(p.c_str(), "rb");
+  std::string out;
+  if (!f) return out;
+  char buf[1 << 16];
+  for (int n; (n = gzread(f, buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(n));
+  gzclose(f);
+  return out;
+}
+
+TEST(RecordReplay, GzippedLogsHoldTheSameTextAndReplayFromThemByteIdentical) {
+  const fs::path plain = expect_replay_identical("seed", {"scenario.duration_s=40"}, "gzip_plain");
+  const fs::path dir = scratch("gzip");
+  hins::sim::RunArgs run;
+  run.scenario = "seed";
+  run.out = (dir / "run").string();
+  run.sets = {"scenario.duration_s=40"};
+  run.plots = false;
+  run.gzip = true;
+  ASSERT_EQ(hins::sim::command_run(run), 0);
+  for (const char* f : {"sensors", "gnss", "alt", "truth", "nav_corrected", "nav_autonomous", "nav_selected", "fusion"}) {
+    EXPECT_FALSE(fs::exists(dir / "run" / (std::string(f) + ".csv"))) << f;
+    const std::string text = gunzip(dir / "run" / (std::string(f) + ".csv.gz"));
+    EXPECT_FALSE(text.empty()) << f;
+    EXPECT_TRUE(text == slurp(plain / (std::string(f) + ".csv"))) << f << ".csv.gz holds other text than " << f << ".csv";
+  }
+  hins::sim::ReplayArgs rep;
+  rep.sensors = (dir / "run" / "sensors.csv.gz").string();
+  rep.gnss = (dir / "run" / "gnss.csv.gz").string();
+  rep.alt = (dir / "run" / "alt.csv.gz").string();
+  rep.config = "seed";
+  rep.sets = run.sets;
+  rep.out = (dir / "replay").string();
+  ASSERT_EQ(hins::sim::command_replay(rep), 0);
+  EXPECT_TRUE(slurp(dir / "replay" / "nav_autonomous.csv") == slurp(plain / "nav_autonomous.csv"));
 }
 
 TEST(RecordReplay, RollCorrectionsReplayByteIdentical) {

@@ -17,6 +17,7 @@ struct RunArgs {
   bool plots = true;
   bool force = false;  // --force: replace DIR even if hins-sim did not write it
   bool quiet = false;  // --quiet: no progress line on a terminal
+  bool gzip = false;   // --gzip: the big logs as *.csv.gz
 };
 
 struct ReplayArgs {
@@ -28,6 +29,7 @@ struct ReplayArgs {
   std::optional<std::uint64_t> seed;
   bool force = false;
   bool quiet = false;
+  bool gzip = false;
 };
 
 // UsageError for a bad command line, HelpRequested for --help.

@@ -39,7 +39,8 @@ void append_csv_row(std::string& line, std::span<const double> values,
 
 // Writes one log: '# ' comment lines, the header, then one row per call, every number in
 // round-trip text (number_text.hpp). Non-finite values are written as nan/inf (a diverged
-// estimate is still worth seeing) although read_csv refuses them as input.
+// estimate is still worth seeing) although read_csv refuses them as input. A file named *.gz
+// is written gzip-compressed (zlib), the same text inside; read_csv reads both.
 class CsvWriter {
  public:
   // OutputError if the file cannot be created; std::invalid_argument for a column name or
@@ -48,7 +49,7 @@ class CsvWriter {
             std::vector<std::string> comment_lines = {});
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
-  ~CsvWriter() = default;  // an unclosed writer is abandoned: only close() reports write errors
+  ~CsvWriter();  // an unclosed writer is abandoned: only close() reports write errors
 
   // One value per column; std::invalid_argument otherwise.
   void row(std::span<const double> values);
@@ -64,6 +65,8 @@ class CsvWriter {
   std::filesystem::path file_;
   std::size_t column_count_;
   std::ofstream out_;
+  void* gz_ = nullptr;  // zlib's gzFile when the file is *.gz (zlib.h stays out of this header)
+  bool gz_failed_ = false;
   std::string line_;
 };
 

@@ -45,8 +45,10 @@ bool nav_log_row(const app::ChannelOutput& c, std::int64_t t_us, modes::FlightMo
 
 class RunLogs {
  public:
-  // record_inputs: also write sensors.csv, gnss.csv, alt.csv, truth.csv.
-  RunLogs(const std::filesystem::path& dir, bool record_inputs, bool chip_axes);
+  // record_inputs: also write sensors.csv, gnss.csv, alt.csv, truth.csv. gzip: write those and
+  // nav_*.csv, fusion.csv as *.csv.gz (errors_*.csv, which the plots read, roll_corrections.csv
+  // and telemetry.candump stay plain).
+  RunLogs(const std::filesystem::path& dir, bool record_inputs, bool chip_axes, bool gzip = false);
   void sample(const sensing::CycleSample& s);
   void gnss(const sensing::GnssFix& f);
   void alt(const sensing::AltSample& a);

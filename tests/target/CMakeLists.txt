@@ -32,7 +32,7 @@ add_test(NAME target_budgets_mps2_an500
           --interrupt hins_systick_handler --dispatcher _ZN4hins5sched15CyclicExecutive9run_cycleEm
           --task-pattern "FirmwareApp[0-9]+task_")
 add_test(NAME target_budgets_unit_image COMMAND python3 ${_here}/check_budgets.py --elf ${_unit} --objects ${_m7})
-# The stm32h743 image (not run anywhere): measured flash 117.5 KiB, RAM 100.2 KiB (DTCM), stack 6992 B.
+# The stm32h743 image (not run anywhere): measured flash 117.7 KiB, RAM 100.2 KiB (DTCM), stack 6992 B.
 add_test(NAME target_budgets_stm32h743
   COMMAND python3 ${_here}/check_budgets.py --elf ${_m7}/platform/cortex-m7/stm32h743/hins-fw-stm32h743.elf --objects ${_m7}
           --root _ZN4hins3app11FirmwareApp9run_cycleERKNS_3hal10TickResultE --caller hins_main

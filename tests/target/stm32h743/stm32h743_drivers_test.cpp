@@ -216,5 +216,34 @@ TEST(Stm32h743Fdcan, FiveHundredKilobitsAndFramesIntoTheTxFifoElement) {
   EXPECT_TRUE(can.error_counters().bus_off);
 }
 
+TEST(Stm32h743Fdcan, GroundCommandsComeFromReceiveFifoZero) {
+  FakeRegisters r;
+  FdcanBus<FakeRegisters> can(r, base::kFdcan1, base::kSramCan);
+  ASSERT_EQ(can.init(), hal::Status::ok);
+  EXPECT_EQ(r.get(base::kFdcan1 + fdcan::kRxf0c), (16u << 16) | 256u);  // after the 16 transmit elements
+  EXPECT_EQ(r.get(base::kFdcan1 + fdcan::kGfc), 0u);                    // everything unfiltered to FIFO 0
+  hal::CanFrame f;
+  EXPECT_EQ(can.receive(f), hal::Status::not_ready);
+  // One standard frame 0x180, 3 bytes, in element 2 of FIFO 0.
+  const std::uintptr_t e = base::kSramCan + 256 + 2 * 16;
+  r.set(e, 0x180u << 18);
+  r.set(e + 4, 3u << 16);
+  r.set(e + 8, 0x00CCBBAAu);
+  r.set(base::kFdcan1 + fdcan::kRxf0s, 1u | (2u << 8));
+  ASSERT_EQ(can.receive(f), hal::Status::ok);
+  EXPECT_EQ(f.id, 0x180u);
+  EXPECT_FALSE(f.extended);
+  EXPECT_EQ(f.dlc, 3);
+  EXPECT_EQ(f.data[0], 0xAA);
+  EXPECT_EQ(f.data[2], 0xCC);
+  EXPECT_TRUE(r.wrote(base::kFdcan1 + fdcan::kRxf0a, 2u));  // acknowledged
+  // An extended frame with a message lost before it.
+  r.set(e, (1u << 30) | 0x18DA00F1u);
+  r.set(base::kFdcan1 + fdcan::kRxf0s, 1u | (2u << 8) | fdcan::kRxf0sLost);
+  EXPECT_EQ(can.receive(f), hal::Status::overflow);
+  EXPECT_TRUE(f.extended);
+  EXPECT_EQ(f.id, 0x18DA00F1u);
+}
+
 }  // namespace
 }  // namespace hins::m7::stm32h743

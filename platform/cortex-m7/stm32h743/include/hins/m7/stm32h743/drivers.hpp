@@ -322,13 +322,16 @@ class Iwdg final : public hal::Watchdog {
 
 // --- FDCAN1 as classic CAN, 500 kbit/s from its 8 MHz kernel clock (HSE, the reset default
 // FDCANSEL): 1 tq = 125 ns, 16 tq per bit (sync 1 + seg1 13 + seg2 2: sample point 87.5 %).
-// Transmit FIFO of 16 elements of 8 data bytes at the start of the message RAM; no reception
-// (the ground commands arrive on a later revision). ---
+// Transmit FIFO of 16 elements of 8 data bytes at the start of the message RAM, receive FIFO 0
+// of 16 elements after it; every frame that matches no filter goes to FIFO 0 (the ground
+// commands). ---
 template <class Bus>
 class FdcanBus final : public hal::CanBus {
  public:
   static constexpr std::uint32_t kTxElements = 16;
-  static constexpr std::uint32_t kElementBytes = 16;  // T0, T1, 8 data bytes
+  static constexpr std::uint32_t kElementBytes = 16;  // T0, T1, 8 data bytes (R0, R1, data for reception)
+  static constexpr std::uint32_t kRxElements = 16;
+  static constexpr std::uint32_t kRxOffset = kTxElements * kElementBytes;  // bytes into the message RAM
   FdcanBus(const Bus& bus, std::uintptr_t base, std::uintptr_t ram) : bus_(bus), base_(base), ram_(ram) {}
   hal::Status init() {
     modify(bus_, base::kRcc + rcc::kApb1henr, 0, rcc::kApb1hFdcan);
@@ -339,6 +342,9 @@ class FdcanBus final : public hal::CanBus {
     bus_.write(base_ + fdcan::kNbtp, ((2u - 1) << 25) | ((1u - 1) << 16) | ((13u - 1) << 8) | (2u - 1));
     bus_.write(base_ + fdcan::kTxesc, 0);                        // 8-byte data fields
     bus_.write(base_ + fdcan::kTxbc, (kTxElements << 24) | 0u);  // TFQS 16 in FIFO mode, TBSA 0
+    bus_.write(base_ + fdcan::kRxesc, 0);                        // 8-byte data fields
+    bus_.write(base_ + fdcan::kRxf0c, (kRxElements << 16) | kRxOffset);  // F0S 16, F0SA
+    bus_.write(base_ + fdcan::kGfc, 0);  // non-matching standard and extended frames to FIFO 0
     bus_.write(base_ + fdcan::kCccr, 0);                          // leave init: on the bus
     if (!wait_bits(bus_, base_ + fdcan::kCccr, fdcan::kCccrInit, 0)) return hal::Status::timeout;
     return hal::Status::ok;
@@ -364,7 +370,23 @@ class FdcanBus final : public hal::CanBus {
     bus_.write(base_ + fdcan::kTxbar, 1u << put);
     return hal::Status::ok;
   }
-  hal::Status receive(hal::CanFrame&) override { return hal::Status::not_ready; }
+  hal::Status receive(hal::CanFrame& f) override {
+    const std::uint32_t st = bus_.read(base_ + fdcan::kRxf0s);
+    if ((st & fdcan::kRxf0sFillMask) == 0) return hal::Status::not_ready;
+    const std::uint32_t get = (st >> fdcan::kRxf0sGetShift) & 0x3Fu;
+    const std::uintptr_t e = ram_ + kRxOffset + get * kElementBytes;
+    const std::uint32_t r0 = bus_.read(e), r1 = bus_.read(e + 4);
+    f.extended = (r0 & (1u << 30)) != 0;
+    f.id = f.extended ? (r0 & 0x1FFFFFFFu) : ((r0 >> 18) & 0x7FFu);
+    f.dlc = static_cast<std::uint8_t>(((r1 >> 16) & 0xFu) > 8 ? 8 : (r1 >> 16) & 0xFu);
+    for (int w = 0; w < 2; ++w) {
+      const std::uint32_t v = bus_.read(e + 8 + 4u * w);
+      for (int b = 0; b < 4; ++b) f.data[4 * w + b] = static_cast<std::uint8_t>(v >> (8 * b));
+    }
+    bus_.write(base_ + fdcan::kRxf0a, get);  // acknowledge: the element is free again
+    if (st & fdcan::kRxf0sLost) return hal::Status::overflow;  // this frame is good, an earlier one was lost
+    return hal::Status::ok;
+  }
   hal::CanErrorCounters error_counters() const override {
     const std::uint32_t ecr = bus_.read(base_ + fdcan::kEcr), psr = bus_.read(base_ + fdcan::kPsr);
     hal::CanErrorCounters c;

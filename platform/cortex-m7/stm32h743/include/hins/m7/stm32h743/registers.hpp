@@ -99,8 +99,10 @@ inline constexpr std::uint32_t kLsiHz = 32000;
 }  // namespace iwdg
 
 namespace fdcan {
-inline constexpr std::uintptr_t kCccr = 0x18, kNbtp = 0x1C, kEcr = 0x40, kPsr = 0x44, kTxbc = 0xC0, kTxfqs = 0xC4,
+inline constexpr std::uintptr_t kCccr = 0x18, kNbtp = 0x1C, kEcr = 0x40, kPsr = 0x44, kGfc = 0x80, kRxf0c = 0xA0,
+                                kRxf0s = 0xA4, kRxf0a = 0xA8, kRxesc = 0xBC, kTxbc = 0xC0, kTxfqs = 0xC4,
                                 kTxesc = 0xC8, kTxbar = 0xD0;
+inline constexpr std::uint32_t kRxf0sFillMask = 0x7Fu, kRxf0sGetShift = 8, kRxf0sLost = 1u << 25;
 inline constexpr std::uint32_t kCccrInit = 1u << 0, kCccrCce = 1u << 1;
 inline constexpr std::uint32_t kPsrBo = 1u << 7, kPsrEp = 1u << 5;
 inline constexpr std::uint32_t kTxfqsFull = 1u << 21, kTxfqsPutShift = 16;

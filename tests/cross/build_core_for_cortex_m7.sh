@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Configures the source tree with toolchain/cortex-m7.cmake into a fresh build folder and
 # builds everything there. Cross-compiling turns HINS_BUILD_HOST_SIM off, so "everything" is
-# exactly the OS-free core (hal, firmware/*, drivers/*). Headers that belong to a FILE_SET are
-# also compiled one by one, so an OS header in a header-only target cannot hide.
+# the OS-free core (hal, firmware/*, drivers/*) and the bare-metal images of platform/cortex-m7
+# with the target's unit-test images (tests/target/unit): the images tests/target runs (this
+# test is their fixture). Headers that belong to a FILE_SET are also compiled one by one, so
+# an OS header in a header-only target cannot hide.
 # Usage: build_core_for_cortex_m7.sh <cmake> <generator> <source dir> <build dir>
 # Exits 77 (the test's SKIP_RETURN_CODE) only when arm-none-eabi-g++ is not installed.
 set -euo pipefail

@@ -14,8 +14,16 @@ hins_m7_image(hins-fw-stm32h743
 # from stlink-tools, or dfu-util -a 0 -s 0x08000000:leave -D hins-fw-stm32h743.bin over USB DFU
 # with BOOT0 high).
 find_program(HINS_OPENOCD openocd)
-add_custom_target(flash
-  COMMAND ${HINS_OPENOCD} -f board/st_nucleo_h743zi.cfg -c "program $<TARGET_FILE:hins-fw-stm32h743> verify reset exit"
-  DEPENDS hins-fw-stm32h743
-  COMMENT "openocd: flashing hins-fw-stm32h743 onto the NUCLEO-H743ZI2"
-  VERBATIM)
+if(HINS_OPENOCD)
+  add_custom_target(flash
+    COMMAND ${HINS_OPENOCD} -f board/st_nucleo_h743zi.cfg -c "program $<TARGET_FILE:hins-fw-stm32h743> verify reset exit"
+    DEPENDS hins-fw-stm32h743
+    COMMENT "openocd: flashing hins-fw-stm32h743 onto the NUCLEO-H743ZI2"
+    VERBATIM)
+else()
+  add_custom_target(flash
+    COMMAND ${CMAKE_COMMAND} -E echo "flash: openocd not found (Debian: apt-get install openocd), then reconfigure"
+    COMMAND ${CMAKE_COMMAND} -E false
+    DEPENDS hins-fw-stm32h743
+    VERBATIM)
+endif()

@@ -20,8 +20,9 @@ packages=(
   g++-aarch64-linux-gnu g++-arm-linux-gnueabihf
   # cross-built tests run under qemu-user
   qemu-user-static
-  # the Cortex-M7 images run on the emulated mps2-an500 board (tests/target, docs/cortex-m7.md)
-  qemu-system-arm
+  # the Cortex-M7 images run on the emulated mps2-an500 board (tests/target, docs/cortex-m7.md);
+  # python3 runs its comparison and budget scripts
+  qemu-system-arm python3
   # packaging (cpack DEB: dpkg-shlibdeps) and its install test into a fresh Debian root
   dpkg-dev file debootstrap
 )

@@ -25,6 +25,10 @@ function(hins_add_test name)
   if(name IN_LIST HINS_CROSS_CI_TESTS)
     list(APPEND T_LABELS cross_ci)
   endif()
+  # Under qemu-user a test takes about 30x its host time: a cross build gives 20x the timeout.
+  if(CMAKE_CROSSCOMPILING AND T_TIMEOUT)
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 20")
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} hins_test_scratch GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -69,6 +73,11 @@ function(hins_host_command out target)
 endfunction()
 
 foreach(part support sched nav sensing abins roll fusion modes calib telemetry app drivers host_sim platform integration cross linux_cross)
+  # The Cortex-M7 checks (tests/cross, tests/target) are host tools and nested builds: the host
+  # build runs them, a Linux board's cross build leaves them out.
+  if(CMAKE_CROSSCOMPILING AND part STREQUAL "cross")
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

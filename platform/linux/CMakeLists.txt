@@ -40,5 +40,5 @@ target_link_libraries(hins_platform_board PUBLIC hins_platform_linux hins_drv_bo
 add_executable(hins-fw src/hins_fw_main.cpp)
 target_link_libraries(hins-fw PRIVATE hins_platform_board hins_platform_linux hins_app hins_gnss_driver
   hins_telemetry hins_sim_runner hins_sim_devices hins_sim_gnss_receiver hins_sim_truth hins_sim_turntable
-  hins_sim_allocation_counter)
+  hins_sim_allocation_counter hins_sim_command_line)
 install(TARGETS hins-fw RUNTIME DESTINATION bin)

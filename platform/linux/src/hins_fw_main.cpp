@@ -27,6 +27,7 @@
 #include "hins/drivers/gnss_receiver_driver.hpp"
 #include "hins/platform/board_file.hpp"
 #include "hins/platform/cycle_loop.hpp"
+#include "hins/sim/command_line.hpp"
 #include "hins/platform/flight_recorder.hpp"
 #include "hins/platform/gpiod_line.hpp"
 #include "hins/platform/linux_clock.hpp"
@@ -381,6 +382,21 @@ int run(const Args& a) {
 
 }  // namespace
 
+// hins-fw's command line, with the one command-line library of the host tools (CLI11 through
+// hins/sim/command_line.hpp): --help exits 0, a usage problem is one line and exit 2.
+Args parse_args(const std::vector<std::string>& args) {
+  Args a;
+  CLI::App app("The hins firmware on an embedded-Linux board (docs/board.md, \"Linux board\").", "hins-fw");
+  app.footer("       hins-fw join RUN_DIR OUT_DIR   (joins a run's recorder segments into one set of logs)");
+  app.add_option("--board", a.board, "the board file (TOML): devices, lines, CAN, serial, calibration")->required();
+  app.add_flag("--check", a.check, "only validate the board file and probe every device");
+  app.add_flag("--simulated-board", a.simulated, "fly against the simulated chips and receiver (host-in-the-loop)");
+  app.add_option("--cycles", a.cycles, "stop after N cycles (default: until SIGTERM/SIGINT)")
+      ->check(hins::sim::whole_number_validator());
+  hins::sim::parse_command_line(app, "hins-fw", args);
+  return a;
+}
+
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args[0] == "join") {
@@ -394,23 +410,15 @@ int main(int argc, char** argv) {
     return 0;
   }
   Args a;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& o = args[i];
-    if (o == "--board" && i + 1 < args.size()) a.board = args[++i];
-    else if (o == "--check") a.check = true;
-    else if (o == "--simulated-board") a.simulated = true;
-    else if (o == "--cycles" && i + 1 < args.size()) {
-      const std::string& v = args[++i];
-      if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos) return usage("--cycles wants a count");
-      a.cycles = std::stoull(v);
-    } else if (o == "--help" || o == "-h") {
-      usage("the firmware on a Linux board (docs/board.md)");
-      return 0;
-    } else {
-      return usage("unknown argument " + o);
-    }
+  try {
+    a = parse_args(args);
+  } catch (const hins::sim::HelpRequested& h) {
+    std::cout << h.what();
+    return 0;
+  } catch (const hins::sim::UsageError& e) {
+    std::cerr << e.what() << " (hins-fw --help)\n";
+    return 2;
   }
-  if (a.board.empty()) return usage("--board FILE is missing");
   try {
     return run(a);
   } catch (const std::exception& e) {

@@ -163,7 +163,14 @@ TEST(HinsFw, ABadBoardFileIsOneLineNamingTheKeyExitTwo) {
   const FwRun none = run_fw({"--board", "no-such-board.toml"}, dir);
   EXPECT_EQ(none.rc, 2);
   EXPECT_EQ(lines(none.err).size(), 1u) << none.err;
-  EXPECT_EQ(run_fw({"--bored", "x"}, dir).rc, 2);
+  const FwRun bored = run_fw({"--bored", "x"}, dir);
+  EXPECT_EQ(bored.rc, 2);
+  EXPECT_EQ(lines(bored.err).size(), 1u) << bored.err;
+  EXPECT_EQ(run_fw({"--board", "board.toml", "--cycles", "-3"}, dir).rc, 2);
+  const FwRun help = run_fw({"--help"}, dir);  // the same command-line library as hins-sim: --help exits 0
+  EXPECT_EQ(help.rc, 0);
+  EXPECT_NE(help.out.find("--board"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("--simulated-board"), std::string::npos) << help.out;
 }
 
 TEST(HinsFw, CheckOnABoardFileNamingAbsentDevicesIsOneLinePerDeviceExitOne) {

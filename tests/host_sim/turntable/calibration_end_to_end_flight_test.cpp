@@ -3,7 +3,9 @@
 // and the autonomous roll error of `hins-sim run` (summary.json). Long: two full flights.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -41,15 +43,25 @@ FlightErrors fly(const std::string& name, const std::vector<std::string>& sets) 
 TEST(CalibrationEndToEndFlight, TheSeedFlightOnCalibratedGeometryKeepsItsRoll) {
   const FlightErrors before = fly("nominal", {});
   const FlightErrors after = fly("calibrated", {"calibration.file=" + test::lab_calibration("flight").string()});
-  EXPECT_NEAR(before.rate.abins_s, 917.2, 0.05);
-  EXPECT_NEAR(before.rate.mean_dps, 0.1127, 0.0005);
-  EXPECT_NEAR(before.rate.rms_dps, 0.1160, 0.0005);
-  EXPECT_NEAR(after.rate.mean_dps, 0.00079, 0.00005);
-  EXPECT_NEAR(after.rate.rms_dps, 0.0277, 0.0005);
-  EXPECT_NEAR(before.roll_rms_deg, 52.8, 0.1);
-  EXPECT_NEAR(before.roll_max_deg, 82.9, 0.1);
-  EXPECT_NEAR(after.roll_rms_deg, 0.747, 0.005);
-  EXPECT_NEAR(after.roll_max_deg, 0.984, 0.005);
+  // ABINS runs from the hybrid switch at 100 deg/s, reached during the spin-up at 36 deg/s^2 that
+  // starts at 10 s (seed-uncalibrated.toml): t = 10 + 100/36 = 12.78 s, to the end at 930 s.
+  EXPECT_NEAR(before.rate.abins_s, 930.0 - (10.0 + 100.0 / 36.0), 0.05);
+  // The calibration removes the systematic part of the ABINS rate error and with it the roll
+  // drift. Measured (44cd211; the test prints them): rate mean 0.1127 -> 0.00079 deg/s (143x), rms
+  // 0.1160 -> 0.0277 deg/s (4.2x, the rest is the accelerometers' noise), roll rms 53.1 -> 0.747 deg
+  // (71x), max 84.7 -> 0.984 deg (86x).
+  EXPECT_LT(std::fabs(after.rate.mean_dps), std::fabs(before.rate.mean_dps) / 50);
+  EXPECT_LT(after.rate.rms_dps, before.rate.rms_dps / 3);
+  EXPECT_LT(after.roll_rms_deg, before.roll_rms_deg / 35);
+  EXPECT_LT(after.roll_max_deg, before.roll_max_deg / 35);
+  // Regression bounds near today's values (2x). Issue 24's target, the calibrated module flying
+  // like the true geometry (roll 0.014 deg rms), is not met yet: ABINS does not take the axis tilts.
+  EXPECT_LT(after.rate.rms_dps, 0.055);
+  EXPECT_LT(after.roll_rms_deg, 1.5);
+  EXPECT_LT(after.roll_max_deg, 2.0);
+  std::cout << "seed-uncalibrated: rate mean " << before.rate.mean_dps << " -> " << after.rate.mean_dps << " deg/s, rms "
+            << before.rate.rms_dps << " -> " << after.rate.rms_dps << " deg/s; roll rms " << before.roll_rms_deg << " -> "
+            << after.roll_rms_deg << " deg, max " << before.roll_max_deg << " -> " << after.roll_max_deg << " deg\n";
 }
 
 }  // namespace

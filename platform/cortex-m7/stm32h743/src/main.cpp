@@ -118,6 +118,10 @@ int hins_main() {
   pins();
   (void)g_log.set_baud(115200);
   log(clocks_ok ? "hins stm32h743: boot, 480 MHz\r\n" : "hins stm32h743: boot, clock tree FAILED\r\n");
+  // The reset cause: RCC_RSR's flags (then cleared), and the fault record kept in DTCM's .noinit.
+  const std::uint32_t rsr = g_mmio.read(base::kRcc + rcc::kRsr);
+  g_mmio.write(base::kRcc + rcc::kRsr, rsr | rcc::kRsrRmvf);
+  if (rsr & rcc::kRsrIwdg1Rstf) log("hins: reset by IWDG1\r\n");
   if (last_fault() != nullptr) log("hins: reset by the watchdog after a recorded fault\r\n");
   g_clock.start();
   g_spi.init(3);  // 120 MHz / 16 = 7.5 MHz

@@ -19,6 +19,11 @@ option(HINS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 
 # Warnings are errors everywhere in the project's own code.
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
+# GCC 12's -Wrestrict misfires inside libstdc++'s std::string operator+ at -O3 on 32-bit targets
+# (armhf-linux; GCC bug 105651, fixed in 13): off there only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13 AND CMAKE_SIZEOF_VOID_P EQUAL 4)
+  add_compile_options(-Wno-restrict)
+endif()
 
 if(HINS_SANITIZE)
   # vptr checks need RTTI, which the OS-free core is built without.

@@ -3,3 +3,4 @@ hins_add_test(app_two_channels_test SOURCES two_channels_test.cpp LIBS hins_app 
 hins_add_test(app_honest_health_test SOURCES honest_health_test.cpp LIBS hins_app hins_sim_runner hins_sim_devices hins_test_launcher)
 target_compile_definitions(app_honest_health_test PRIVATE HINS_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
   HINS_VERSION_MINOR=${PROJECT_VERSION_MINOR} HINS_VERSION_PATCH=${PROJECT_VERSION_PATCH})
+hins_add_test(app_missed_ticks_test SOURCES missed_ticks_test.cpp LIBS hins_app hins_sim_runner hins_test_launcher)

@@ -14,3 +14,4 @@ add_test(NAME RollMonteCarloSeed.TwentyRunsBothMethods
 set_tests_properties(RollMonteCarloSeed.TwentyRunsBothMethods PROPERTIES LABELS long TIMEOUT 3600)
 hins_add_test(integration_roll_saturated_channel_flight_test SOURCES roll_saturated_channel_flight_test.cpp LIBS hins_sim_cli TIMEOUT 300)
 hins_add_test(integration_roll_tilted_lift_flight_test SOURCES roll_tilted_lift_flight_test.cpp LIBS hins_sim_cli TIMEOUT 300)
+hins_add_test(integration_missed_ticks_flight_test SOURCES missed_ticks_flight_test.cpp LIBS hins_sim_cli TIMEOUT 900)

@@ -271,8 +271,13 @@ bool ReferenceBoardSampleSource::window(int slot, std::int64_t from_us, std::int
 
 bool ReferenceBoardSampleSource::read(std::int64_t cycle_end_us, sensing::CycleSample& out) {
   const std::int64_t now = bus_.clock->now_us();
-  for (int slot = 0; slot < kSlots; ++slot) service(slot, now);
-  ++cycles_;
+  // After missed ticks the firmware reads each missed cycle's interval in turn: the FIFOs were
+  // drained by the first read, the later ones average what the front ends already hold.
+  if (cycles_ == 0 || now != serviced_us_) {
+    for (int slot = 0; slot < kSlots; ++slot) service(slot, now);
+    ++cycles_;
+    serviced_us_ = now;
+  }
   out = sensing::CycleSample{};
   out.t_us = cycle_end_us - cfg_.output_latency_us;
   out.dt_us = cfg_.cycle_us;

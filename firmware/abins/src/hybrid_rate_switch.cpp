@@ -42,11 +42,26 @@ AbinsCheck HybridRateSwitch::init(const AbinsConfig& config) {
   source_ = RateSource::gyro;
   has_previous_ = false;
   previous_gyro_.setZero();
+  previous_t_us_ = 0;
+  previous_dt_us_ = 0;
   track_ = {};
   since_switch_us_ = dwell_us_;
   switch_count_ = 0;
   time_in_abins_us_ = 0;
   return check;
+}
+
+// The time between the centres of the previous interval and this one: the step of every
+// difference and of the eq.-(5) prediction. dt for back-to-back intervals of one length (the
+// same double as dt_s, so contiguous samples fly exactly as before); longer across a missing
+// sample or after a longer interval, where the nominal dt would overstate the derivatives.
+double HybridRateSwitch::spacing(const sensing::CycleSample& s, double dt_s) const {
+  if (!has_previous_) return dt_s;
+  const std::int64_t between_us = s.t_us - previous_t_us_;
+  if (between_us == s.dt_us && s.dt_us == previous_dt_us_) return dt_s;
+  const double centres_us =
+      static_cast<double>(between_us) - 0.5 * static_cast<double>(s.dt_us - previous_dt_us_);
+  return centres_us > 0 ? centres_us * 1e-6 : dt_s;
 }
 
 HybridRateSwitch::XRate HybridRateSwitch::abins_x_rate(const sensing::CycleSample& s, Eigen::Vector3d& f_O,
@@ -56,7 +71,8 @@ HybridRateSwitch::XRate HybridRateSwitch::abins_x_rate(const sensing::CycleSampl
   f_O = q.f_O_b_mps2;
   const Eigen::Vector3d& g = s.gyro_radps;
   // The lateral rates' own interval variance, from the gyros' change over the last cycle.
-  const Eigen::Vector3d alpha_g = has_previous_ ? Eigen::Vector3d((g - previous_gyro_) / dt_s) : Eigen::Vector3d::Zero();
+  const double spacing_s = spacing(s, dt_s);
+  const Eigen::Vector3d alpha_g = has_previous_ ? Eigen::Vector3d((g - previous_gyro_) / spacing_s) : Eigen::Vector3d::Zero();
   const double wy2 = g.y() * g.y() + interval_variance(alpha_g.y(), dt_s);
   const double wz2 = g.z() * g.z() + interval_variance(alpha_g.z(), dt_s);
   const double wx2 = weight_y * (q.pair_sum_radps2.y() - wz2) + (1.0 - weight_y) * (q.pair_sum_radps2.z() - wy2);
@@ -64,7 +80,7 @@ HybridRateSwitch::XRate HybridRateSwitch::abins_x_rate(const sensing::CycleSampl
   const double yz = g.y() * g.z() + dt_s * dt_s / 12.0 * alpha_g.y() * alpha_g.z();
   const double domega_x = (a[7] - f_O.z()) / arms_.r_m[7] - yz;
   const double m = mean_rate_magnitude(wx2, domega_x, dt_s);
-  const double predicted = has_previous_ ? track_.omega + 0.5 * (track_.domega + domega_x) * dt_s : g.x();
+  const double predicted = has_previous_ ? track_.omega + 0.5 * (track_.domega + domega_x) * spacing_s : g.x();
   return {predicted < 0 ? -m : m, domega_x};
 }
 
@@ -108,9 +124,12 @@ RateSourceResult HybridRateSwitch::update(const sensing::CycleSample& s) {
     r.omega_b_radps.x() = x.omega;
     time_in_abins_us_ += s.dt_us;
   }
-  const double domega_x = r.abins_valid ? x.domega : (has_previous_ ? (g.x() - previous_gyro_.x()) / dt_s : 0.0);
+  const double domega_x =
+      r.abins_valid ? x.domega : (has_previous_ ? (g.x() - previous_gyro_.x()) / spacing(s, dt_s) : 0.0);
   track_ = {r.omega_b_radps.x(), domega_x};
   previous_gyro_ = g;
+  previous_t_us_ = s.t_us;
+  previous_dt_us_ = s.dt_us;
   has_previous_ = true;
   return r;
 }

@@ -61,6 +61,11 @@ ConfigCheck FirmwareApp::init() {
 }
 
 void FirmwareApp::run_cycle(const hal::TickResult& tick) {
+  // Missed ticks lose no motion: each missed cycle's interval, oldest first, from the source's
+  // backlog (docs/navigation.md, "Missed ticks and missing samples").
+  const std::uint32_t n = tick.missed < kMaxCatchUpCycles ? tick.missed : kMaxCatchUpCycles;
+  for (std::uint32_t k = n; k > 0; --k)
+    catch_up(tick.tick_time_us - static_cast<std::int64_t>(k) * static_cast<std::int64_t>(cfg_.cycle_us));
   cycle_end_us_ = tick.tick_time_us;
   scheduler_.run_cycle(tick.missed);
 }
@@ -74,17 +79,41 @@ void FirmwareApp::task_nav_autonomous(void* self) { static_cast<FirmwareApp*>(se
 void FirmwareApp::task_publish(void* self) { static_cast<FirmwareApp*>(self)->publish(); }
 void FirmwareApp::task_telemetry(void* self) { static_cast<FirmwareApp*>(self)->telemetry(); }
 
-void FirmwareApp::sense() {
-  have_sample_ = ports_.samples.read(cycle_end_us_, sample_);
+void FirmwareApp::note_read(bool got, const sensing::CycleSample& s) {
   saturated_slot_ = (saturated_slot_ + 1) % saturated_recent_.size();
-  saturated_recent_[saturated_slot_] = have_sample_ ? sensing::saturated_channels(sample_) : 0;
-  if (!have_sample_) {
+  saturated_recent_[saturated_slot_] = got ? sensing::saturated_channels(s) : 0;
+  if (!got) {
     ++inputs_.missing_samples;
     return;
   }
   ++inputs_.samples;
-  if (sample_.health != 0) ++inputs_.unhealthy_samples;
+  if (s.health != 0) ++inputs_.unhealthy_samples;
   if (saturated_recent_[saturated_slot_] != 0) ++inputs_.saturated_samples;
+}
+
+void FirmwareApp::sense() {
+  const bool got = ports_.samples.read(cycle_end_us_, incoming_);
+  note_read(got, incoming_);
+  if (!got) {
+    have_sample_ = false;
+    return;
+  }
+  integrate(incoming_);
+}
+
+void FirmwareApp::integrate(const sensing::CycleSample& s) {
+  // A gap since the last integrated sample (dropped samples, missed ticks past the backlog):
+  // the strapdown, the coning term and the hybrid switch would otherwise lose its motion and
+  // pair the sample with a stale predecessor. Only while navigating: levelling takes no
+  // invented samples.
+  if (integrated_any_ && is_navigating(autonomous_mode_) && s.t_us - s.dt_us > sample_.t_us) bridge(s);
+  take(s);
+}
+
+void FirmwareApp::take(const sensing::CycleSample& s) {
+  sample_ = s;
+  have_sample_ = true;
+  integrated_any_ = true;
   // The seam carries interval averages over (t - dt, t]; increments are average * dt exactly,
   // which is what an integrating IMU delivers (HIGH-SPIN-NOTES item 1).
   const double dt_s = static_cast<double>(sample_.dt_us) * 1e-6;
@@ -95,6 +124,66 @@ void FirmwareApp::sense() {
   rate_ = rate_switch_.update(sample_);
   autonomous_increment_ = increment_;
   autonomous_increment_.dtheta_rad = rate_.omega_b_radps * dt_s;
+}
+
+void FirmwareApp::navigate_interval(const sensing::CycleSample& s, std::int64_t cycle_end_us) {
+  const std::int64_t end = cycle_end_us_;
+  const std::size_t fixes = fix_count_, alts = alt_count_;
+  cycle_end_us_ = cycle_end_us;
+  fix_count_ = 0;  // aiding waits for the tick's own cycle
+  alt_count_ = 0;
+  take(s);
+  alignment();
+  nav_corrected();
+  update_modes();
+  nav_autonomous();
+  cycle_end_us_ = end;
+  fix_count_ = fixes;
+  alt_count_ = alts;
+}
+
+void FirmwareApp::catch_up(std::int64_t cycle_end_us) {
+  cycle_end_us_ = cycle_end_us;
+  const bool got = ports_.samples.read(cycle_end_us, incoming_);
+  note_read(got, incoming_);
+  if (!got) return;  // gone from the backlog too: bridged at the next sample
+  ++inputs_.caught_up_samples;
+  if (integrated_any_ && is_navigating(autonomous_mode_) && incoming_.t_us - incoming_.dt_us > sample_.t_us)
+    bridge(incoming_);
+  navigate_interval(incoming_, cycle_end_us);
+}
+
+void FirmwareApp::bridge(const sensing::CycleSample& next) {
+  const sensing::CycleSample prev = sample_;
+  const std::int64_t from = prev.t_us, gap = next.t_us - next.dt_us - prev.t_us;
+  const auto period = static_cast<std::int64_t>(cfg_.cycle_us);
+  std::int64_t steps = (gap + period / 2) / period;
+  if (steps < 1) steps = 1;
+  if (steps > kMaxBridgeSteps) steps = kMaxBridgeSteps;
+  const std::int64_t latency = cycle_end_us_ - next.t_us;  // the seam's lag behind the tick
+  // Each source's value is an interval average, i.e. the rate at the interval's centre for a
+  // linear motion: interpolate linearly between the two centres.
+  const double c_prev = static_cast<double>(prev.t_us) - 0.5 * static_cast<double>(prev.dt_us);
+  const double c_next = static_cast<double>(next.t_us) - 0.5 * static_cast<double>(next.dt_us);
+  for (std::int64_t j = 1; j <= steps; ++j) {
+    const std::int64_t t0 = from + gap * (j - 1) / steps, t1 = from + gap * j / steps;
+    const double w = (0.5 * static_cast<double>(t0 + t1) - c_prev) / (c_next - c_prev);
+    sensing::CycleSample& b = bridged_;
+    b = sensing::CycleSample{};
+    b.t_us = t1;
+    b.dt_us = t1 - t0;
+    b.gyro_radps = prev.gyro_radps + w * (next.gyro_radps - prev.gyro_radps);
+    b.acc_mps2 = prev.acc_mps2 + w * (next.acc_mps2 - prev.acc_mps2);
+    for (int i = 0; i < sensing::kRedundantChannels; ++i)
+      b.a_mps2[i] = prev.a_mps2[i] + w * (next.a_mps2[i] - prev.a_mps2[i]);
+    b.has_chip_axes = prev.has_chip_axes && next.has_chip_axes;
+    if (b.has_chip_axes)
+      for (int i = 0; i < sensing::kChipAxes; ++i) b.b_mps2[i] = prev.b_mps2[i] + w * (next.b_mps2[i] - prev.b_mps2[i]);
+    b.health = prev.health | next.health | sensing::kInterpolated;
+    b.saturated = prev.saturated | next.saturated;
+    ++inputs_.bridged_intervals;
+    navigate_interval(b, t1 + latency);
+  }
 }
 
 void FirmwareApp::aiding() {
@@ -205,7 +294,10 @@ void FirmwareApp::nav_autonomous() {
   // 3 m/s^2 turn tilts the lift 17 deg); the channel's own position and velocity take no fix.
   const bool gnss = gnss_valid();
   lift_acceleration_.update(sample_.t_us, corrected_.state().v_ned_mps, gnss);
-  roll_.correct(sample_, gnss ? corrected_.state().v_ned_mps : s.v_ned_mps, lift_acceleration_, s);
+  // An interpolated interval carries no measurement of the lift's phase (the lateral signal
+  // turns 3.6 deg per cycle at 360 deg/s): the roll correction waits for a measured one.
+  if ((sample_.health & sensing::kInterpolated) == 0)
+    roll_.correct(sample_, gnss ? corrected_.state().v_ned_mps : s.v_ned_mps, lift_acceleration_, s);
   autonomous_mode_ = navigating_on(rate_.source);
 }
 

@@ -96,28 +96,44 @@ LockstepResult LockstepRunner::run() {
   LockstepResult r;
   double host_total_us = 0;
 
+  std::uint32_t missed = 0;  // ticks unserved since the last cycle ran ([sim.faults])
   for (std::int64_t k = 1;; ++k) {
     const std::int64_t t_us = k * period_us;
     in.has_sample = false;
+    in.tick_missed = false;
     in.fixes.clear();
     in.alts.clear();
     in.truth.reset();
     in.truth_point.reset();
     if (!provider_.next(t_us, in)) break;
 
-    samples.clear();
+    // What reached the seam while ticks went unserved waits for the next cycle that runs.
+    if (missed == 0) {
+      samples.clear();
+      gnss.clear();
+      alt.clear();
+    }
     if (in.has_sample) samples.set(in.sample);
-    gnss.clear();
     for (const auto& f : in.fixes) gnss.push(f);
-    alt.clear();
     for (const auto& a : in.alts) alt.push(a);
 
     clock.advance_to(t_us);
     if (devices_) devices_->board->advance_to(t_us);
     if (gnss_receiver_ && in.truth_point) gnss_receiver_->receiver->advance_to(t_us, *in.truth_point);
+    if (in.tick_missed) {
+      ++missed;
+      for (const auto& a : in.alts) logs_.alt(a);
+      if (in.truth) {
+        logs_.truth(*in.truth);
+        recent_truth.emplace_back(t_us, *in.truth);
+        if (recent_truth.size() > 4) recent_truth.pop_front();
+      }
+      continue;
+    }
     const auto wall0 = std::chrono::steady_clock::now();
     AllocationCounter::start();
-    firmware->run_cycle(hal::TickResult{t_us, 0});
+    firmware->run_cycle(hal::TickResult{t_us, missed});
+    missed = 0;
     r.heap_allocations_in_loop += AllocationCounter::stop();
     const double wall_us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wall0).count();

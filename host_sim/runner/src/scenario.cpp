@@ -330,6 +330,11 @@ Scenario load_scenario(const std::string& name_or_path, const std::vector<std::s
   }
   s.firmware.roll = parse_roll_correction(root.table("roll_correction"));
   s.cost_model = parse_cost_model(root.table("sim").table("task_cost"));
+  ConfigTable faults = root.table("sim").table("faults");
+  s.faults.missed_ticks_at_s = faults.number("missed_ticks_at_s", -1, {-1, 1e7});
+  s.faults.missed_ticks = static_cast<std::uint32_t>(faults.integer("missed_ticks", 0, 0, 1000));
+  s.faults.dropped_samples_at_s = faults.number("dropped_samples_at_s", -1, {-1, 1e7});
+  s.faults.dropped_samples = static_cast<std::uint32_t>(faults.integer("dropped_samples", 0, 0, 100000));
   doc.finish();
   checked(s.file, "trajectory", [&] { validate(s.trajectory); return 0; });
   checked(s.file, "sensors", [&] { validate(s.sensors); return 0; });

@@ -10,6 +10,13 @@ namespace hins::sim {
 
 namespace {
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+// The cycle ending at t_us is one of the `count` cycles from at_s on ([sim.faults]).
+bool in_burst(std::int64_t t_us, double at_s, std::uint32_t count, std::int64_t cycle_us) {
+  if (at_s < 0 || count == 0) return false;
+  const std::int64_t from = std::llround(at_s * 1e6);
+  return t_us > from - cycle_us && t_us <= from - cycle_us + static_cast<std::int64_t>(count) * cycle_us;
+}
 }
 
 NavRow truth_row(const TruthPoint& p) {
@@ -26,7 +33,12 @@ void TruthMotionSignal::at(double t_s, Eigen::Vector3d& omega_ib_b, Eigen::Vecto
 }
 
 SimulatedFlight::SimulatedFlight(const Scenario& s)
-    : truth_(s.trajectory), sensors_(s.sensors, s.seed), motion_(truth_), last_(truth_.initial()) {
+    : truth_(s.trajectory),
+      sensors_(s.sensors, s.seed),
+      motion_(truth_),
+      last_(truth_.initial()),
+      faults_(s.faults),
+      cycle_us_(s.firmware.cycle_us) {
   if (s.gnss_path.bytes) {
     SimulatedGnssReceiverConfig rc;
     rc.model = sensors_.applied_config().gnss;  // the same errors (none in exact mode) as the suite
@@ -68,8 +80,9 @@ bool SimulatedFlight::next(std::int64_t t_us, CycleInputs& in) {
   in.t_us = t_us;
   if (!board_) {  // seam (b): the sample is injected; on the device path the drivers make it
     in.sample = sensors_.measure(iv, t_us);
-    in.has_sample = true;
+    in.has_sample = !in_burst(t_us, faults_.dropped_samples_at_s, faults_.dropped_samples, cycle_us_);
   }
+  in.tick_missed = in_burst(t_us, faults_.missed_ticks_at_s, faults_.missed_ticks, cycle_us_);
   sensing::GnssFix fix;
   if (!receiver_ && sensors_.gnss(iv.end, t_us, fix)) in.fixes.push_back(fix);
   in.truth_point = iv.end;

@@ -75,6 +75,7 @@ class ReferenceBoardSampleSource final : public sensing::CycleSampleSource {
   std::array<Slot, kSlots> slots_;
   StartReport report_{};
   std::uint32_t cycles_ = 0;
+  std::int64_t serviced_us_ = 0;  // when the chips were last drained
 };
 
 }  // namespace hins::drivers

@@ -89,6 +89,7 @@ class HybridRateSwitch {
     double omega = 0, domega = 0;
   };
   XRate abins_x_rate(const sensing::CycleSample& s, Eigen::Vector3d& f_O, double dt_s, double weight_y) const;
+  double spacing(const sensing::CycleSample& s, double dt_s) const;
 
   AbinsConfig config_;  // as flown: geometry and calibration after the intake
   CalibrationIntake intake_;
@@ -99,6 +100,7 @@ class HybridRateSwitch {
   RateSource source_ = RateSource::gyro;
   bool has_previous_ = false;
   Eigen::Vector3d previous_gyro_ = Eigen::Vector3d::Zero();
+  std::int64_t previous_t_us_ = 0, previous_dt_us_ = 0;  // the previous interval (t - dt, t]
   XRate track_;  // eq. (5) track of the selected ω_x
   std::int64_t since_switch_us_ = 0;
   std::uint32_t switch_count_ = 0;

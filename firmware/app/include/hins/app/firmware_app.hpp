@@ -51,6 +51,8 @@ struct InputCounters {
   std::uint32_t missing_samples = 0;
   std::uint32_t unhealthy_samples = 0;
   std::uint32_t saturated_samples = 0;  // with a channel at full scale (sensing::saturated_channels)
+  std::uint32_t caught_up_samples = 0;  // of samples: read for a missed tick's cycle (from the backlog)
+  std::uint32_t bridged_intervals = 0;  // intervals no source delivered, interpolated (kInterpolated)
   std::uint32_t gnss_fixes = 0;
   std::uint32_t alt_samples = 0;
   std::uint32_t gnss_fixes_used = 0;     // accepted (or forced) by the corrected channel's filter
@@ -85,8 +87,14 @@ class FirmwareApp {
   std::uint32_t config_checksum() const { return loaded_.config_checksum; }
   std::uint32_t calib_checksum() const { return calib_checksum_; }
 
-  // One 100 Hz cycle, released by the tick: runs the task table.
+  // One 100 Hz cycle, released by the tick: runs the task table. After tick.missed missed ticks
+  // it first integrates each missed cycle's interval from the source's backlog (the chips'
+  // FIFOs), oldest first, at most kMaxCatchUpCycles of them; an interval no source delivers is
+  // bridged at the next sample (see sense()). Nothing of this runs when nothing was missed.
   void run_cycle(const hal::TickResult& tick);
+  static constexpr std::uint32_t kMaxCatchUpCycles = 16;
+  // A gap longer than this many cycles is bridged in this many steps of equal length.
+  static constexpr std::int64_t kMaxBridgeSteps = 32;
 
   const NavOutput& output() const { return output_; }
   // The sample the last cycle navigated on (valid when output().sample_ok): what a flight
@@ -120,6 +128,14 @@ class FirmwareApp {
   std::array<sched::Task, kTaskCount> task_table();
 
   void sense();
+  // The sample just read: bridges the gap since the last integrated one, then takes it.
+  void integrate(const sensing::CycleSample& s);
+  void take(const sensing::CycleSample& s);
+  void note_read(bool got, const sensing::CycleSample& s);
+  // Navigates one interval outside the task table (catch-up, bridge): no aiding, no output.
+  void navigate_interval(const sensing::CycleSample& s, std::int64_t cycle_end_us);
+  void catch_up(std::int64_t cycle_end_us);
+  void bridge(const sensing::CycleSample& next);
   void aiding();
   void alignment();
   void nav_corrected();
@@ -138,7 +154,10 @@ class FirmwareApp {
 
   std::int64_t cycle_end_us_ = 0;
   bool have_sample_ = false;
-  sensing::CycleSample sample_;
+  sensing::CycleSample sample_;    // the last integrated sample (the current one when have_sample_)
+  sensing::CycleSample incoming_;  // what the source gave this read
+  sensing::CycleSample bridged_;
+  bool integrated_any_ = false;    // sample_ holds an integrated sample: its t_us ends the integrated time
   nav::ImuIncrement increment_{};
 
   abins::HybridRateSwitch rate_switch_;

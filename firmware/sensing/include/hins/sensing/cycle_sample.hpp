@@ -36,6 +36,10 @@ enum SampleHealth : std::uint32_t {
   kRedundantMissing = 1u << 1,    // at least one redundant channel has no data
   kImuSaturated = 1u << 2,        // some IMU axis clipped (saturated says which)
   kRedundantSaturated = 1u << 3,  // some channel a1..a9 clipped (saturated says which)
+  // Not measured: the firmware bridged an interval no source could deliver (missed ticks past
+  // what the FIFOs hold, dropped samples) by interpolating between the samples on either side
+  // (docs/navigation.md, "Missed ticks and missing samples"). Never set by a source.
+  kInterpolated = 1u << 4,
 };
 
 // Bits of CycleSample::saturated: a1..a9 at 0..8, the IMU gyro body x,y,z at 16..18 and its
@@ -63,6 +67,8 @@ class CycleSampleSource {
   virtual ~CycleSampleSource() = default;
   // Fills out with the sample for the interval ending at cycle_end_us. Returns false when no
   // sample exists for this cycle (the firmware then flags the cycle and does not integrate).
+  // After missed ticks the firmware asks for every missed cycle's interval in turn, oldest
+  // first, before the current one: a source backed by FIFOs delivers them from its backlog.
   virtual bool read(std::int64_t cycle_end_us, CycleSample& out) = 0;
 };
 

@@ -2,6 +2,7 @@
 // Seam (b): exact SI samples injected right after the driver layer. The runner places each
 // cycle's inputs here before the cycle runs (outside the firmware's zero-allocation loop);
 // the firmware reads them through the same interfaces the drivers implement.
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -12,18 +13,30 @@ namespace hins::sim {
 
 class InjectedSampleSource final : public sensing::CycleSampleSource {
  public:
-  void set(const sensing::CycleSample& s) { sample_ = s; pending_ = true; }
-  void clear() { pending_ = false; }
+  // The samples of cycles whose ticks went unserved wait here, as a board's FIFOs hold them,
+  // up to kBacklog cycles (the oldest is dropped beyond that).
+  static constexpr std::size_t kBacklog = 64;
+  void set(const sensing::CycleSample& s) {
+    if (count_ == kBacklog) pop();
+    ring_[(first_ + count_) % kBacklog] = s;
+    ++count_;
+  }
+  void clear() { first_ = count_ = 0; }
   bool read(std::int64_t cycle_end_us, sensing::CycleSample& out) override {
-    if (!pending_ || sample_.t_us != cycle_end_us) return false;
-    out = sample_;
-    pending_ = false;
+    while (count_ > 0 && ring_[first_].t_us < cycle_end_us) pop();  // no longer asked for
+    if (count_ == 0 || ring_[first_].t_us != cycle_end_us) return false;
+    out = ring_[first_];
+    pop();
     return true;
   }
 
  private:
-  sensing::CycleSample sample_;
-  bool pending_ = false;
+  void pop() {
+    first_ = (first_ + 1) % kBacklog;
+    --count_;
+  }
+  std::array<sensing::CycleSample, kBacklog> ring_{};
+  std::size_t first_ = 0, count_ = 0;
 };
 
 // Items that reach the firmware at a known cycle (t_rx); the firmware drains them by polling.

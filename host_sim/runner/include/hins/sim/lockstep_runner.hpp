@@ -28,6 +28,9 @@ struct CycleInputs {
   std::vector<sensing::AltSample> alts;
   std::optional<NavRow> truth;          // instantaneous truth at t_us, when known
   std::optional<TruthPoint> truth_point;  // the same, in full (for byte-level device models)
+  // This cycle's tick goes unserved (an injected timing fault): the world advances, the
+  // firmware's cycle does not run; the next served tick reports it in TickResult::missed.
+  bool tick_missed = false;
 };
 
 class CycleInputProvider {

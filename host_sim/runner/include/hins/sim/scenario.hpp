@@ -45,6 +45,17 @@ struct AlignmentSurveySettings {
   double yaw_std_deg = 0;
 };
 
+// Timing faults injected by the runner ([sim.faults], docs/scenarios.md): `missed_ticks` ticks
+// in a row from missed_ticks_at_s go unserved (the device models and the truth advance, the
+// firmware's cycle does not run until the next tick, which reports them), and on the SI seam
+// `dropped_samples` cycles in a row from dropped_samples_at_s have no sample. At < 0: none.
+struct TimingFaultSettings {
+  double missed_ticks_at_s = -1;
+  std::uint32_t missed_ticks = 0;
+  double dropped_samples_at_s = -1;
+  std::uint32_t dropped_samples = 0;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -58,6 +69,7 @@ struct Scenario {
   app::FirmwareConfig firmware;
   AlignmentSurveySettings alignment_survey;
   TaskCostModel cost_model;
+  TimingFaultSettings faults;
 };
 
 // SCENARIO is a path to a file, or the name of a file in the scenario folder (NAME.toml).

@@ -44,6 +44,8 @@ class SimulatedFlight final : public CycleInputProvider {
   bool use_pps_ = true;
   TruthPoint last_;
   double distance_m_ = 0;
+  TimingFaultSettings faults_;
+  std::int64_t cycle_us_ = 10000;
 };
 
 NavRow truth_row(const TruthPoint& p);

@@ -24,6 +24,10 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13 AND CMAKE_SIZEOF_VOID_P EQUAL 4)
   add_compile_options(-Wno-restrict)
 endif()
+# 32-bit ARM: no notes that GCC 7.1 changed how std::span is passed (everything here is GCC 12).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "^arm")
+  add_compile_options(-Wno-psabi)
+endif()
 
 if(HINS_SANITIZE)
   # vptr checks need RTTI, which the OS-free core is built without.

@@ -32,4 +32,4 @@ add_test(NAME linux_cross_aarch64_ci
   COMMAND bash ${_suite} ${CMAKE_COMMAND} ${CMAKE_CTEST_COMMAND} ${CMAKE_GENERATOR}
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/aarch64-ci
           ${PROJECT_SOURCE_DIR}/toolchain/aarch64-linux-gnu.cmake ci)
-set_tests_properties(linux_cross_aarch64_ci PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200 LABELS cross)
+set_tests_properties(linux_cross_aarch64_ci PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 2400 LABELS cross)

@@ -3,7 +3,8 @@
 #  1. cross-builds hins-fw and hins-tlm for the toolchain's target in a fresh folder and makes the
 #     package with cpack (platform/linux/packaging);
 #  2. checks its control data (architecture, dependencies, conffiles, maintainer scripts);
-#  3. debootstraps a fresh Debian 12 root (minbase, from the mirror this machine's apt uses),
+#  3. debootstraps a fresh Debian 12 root (minbase and systemd, as on a board's image, from the
+#     mirror this machine's apt uses),
 #     adds the target architecture there (multiarch) and installs the package with apt, which
 #     brings its dependencies from the mirror and runs its postinst (user, groups, unit enabled);
 #  4. checks that its files and unit are where README.md and the package's README.Debian say,
@@ -78,8 +79,8 @@ if [ -z "$mirror" ]; then
 fi
 [ -n "$mirror" ] || fail "no Debian mirror in /etc/apt/sources.list* (set HINS_DEBIAN_MIRROR)"
 suite=$(. /etc/os-release && echo "$VERSION_CODENAME")
-step "debootstrap --variant=minbase $suite (the apt sources' mirror)"
-debootstrap --variant=minbase "$suite" "$root" "$mirror" >"$work/debootstrap.log" 2>&1 ||
+step "debootstrap --variant=minbase --include=systemd $suite (the apt sources' mirror)"
+debootstrap --variant=minbase --include=systemd "$suite" "$root" "$mirror" >"$work/debootstrap.log" 2>&1 ||
   { tail -20 "$work/debootstrap.log"; fail "debootstrap"; }
 in_root() { chroot "$root" env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin DEBIAN_FRONTEND=noninteractive "$@"; }
 step "apt-get install ./$(basename "$deb") into the root ($arch through multiarch)"
@@ -110,12 +111,10 @@ for k in 'Restart=on-failure' 'WatchdogSec=' 'CPUSchedulingPolicy=fifo' 'Type=no
   grep -q "^$k" "$unit" || fail "unit lacks $k"
 done
 if command -v systemd-analyze >/dev/null 2>&1; then
-  # verify needs the unit's binaries: the root's, through --root.
-  out=$(systemd-analyze verify --root="$root" /lib/systemd/system/hins-fw.service 2>&1 || true)
-  echo "$out" | sed 's/^/  systemd-analyze: /'
-  if grep -i "hins-fw.service" <<<"$out" | grep -qiv "warning: .*not executable\|Cannot add dependency"; then
-    fail "systemd-analyze verify complains about hins-fw.service"
-  fi
+  # Against the root's own units and binaries.
+  systemd-analyze verify --root="$root" /lib/systemd/system/hins-fw.service ||
+    fail "systemd-analyze verify rejects hins-fw.service"
+  echo "  systemd-analyze verify: clean"
 fi
 
 step "the installed binaries under $(basename "$qemu") on the root's libraries"

@@ -65,6 +65,8 @@ struct Case {
   double limit_deg = 1e-3;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 // The largest |roll error difference| after the fault, over the rows both runs logged.
 double worst_after(const std::map<long long, double>& clean, const std::map<long long, double>& faulty,
                    long long from_us, std::size_t& compared) {

@@ -8,6 +8,7 @@ add_library(hins_sim_turntable STATIC
   src/calibration_file.cpp
   src/calibration_session.cpp
   src/flight_rate_error.cpp
+  src/gimbal_truth_kinematics.cpp
   src/motion_program.cpp
   src/table1_study.cpp
   src/turntable_log.cpp

@@ -6,9 +6,9 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
-#include "hins/fusion/ned_offset.hpp"
-#include "hins/nav/attitude.hpp"
+#include "hins/sim/nav_error_stats.hpp"
 
 namespace hins::sim {
 namespace {
@@ -36,12 +36,23 @@ void FusionConsistency::add_nis(const fusion::UpdateResult& r) {
 NeesEpoch FusionConsistency::add_epoch(const fusion::CorrectedChannel& c, const NavRow& truth) {
   const nav::NavState& s = c.state();
   const fusion::StateMatrix& P = c.filter().covariance();
-  // "estimate minus truth" in the filter's conventions (error_state.hpp).
-  const Eigen::Vector3d dr = fusion::ned_offset_m(s.lat_rad, s.lon_rad, s.h_m, truth.lat_deg * kDeg,
-                                                  truth.lon_deg * kDeg, truth.h_m);
+  // "Estimate minus truth" in the filter's conventions (error_state.hpp), computed by the judge's
+  // own math, not the firmware's: the position difference through ECEF in the truth's NED frame
+  // (ned_position_error_m, nav_error_stats.cpp), the attitude error from Eigen's angle-axis of
+  // C_est·C_trueᵀ with C_true = Rz(yaw)·Ry(pitch)·Rx(roll). The filter's phi is defined by
+  // C_est = (I − [phi]×)·C_true, so phi = −angle·axis of C_est·C_trueᵀ.
+  NavRow est;
+  est.lat_deg = s.lat_rad / kDeg;
+  est.lon_deg = s.lon_rad / kDeg;
+  est.h_m = s.h_m;
+  const Eigen::Vector3d dr = ned_position_error_m(est, truth);
   const Eigen::Vector3d dv = s.v_ned_mps - truth.v_ned_mps;
-  const Eigen::Quaterniond q_true(nav::dcm_from_euler(truth.roll_deg * kDeg, truth.pitch_deg * kDeg, truth.yaw_deg * kDeg));
-  const Eigen::Vector3d phi = -nav::rotation_vector_from_quat(s.q_nb * q_true.conjugate());
+  const Eigen::Matrix3d C_true = (Eigen::AngleAxisd(truth.yaw_deg * kDeg, Eigen::Vector3d::UnitZ()) *
+                                  Eigen::AngleAxisd(truth.pitch_deg * kDeg, Eigen::Vector3d::UnitY()) *
+                                  Eigen::AngleAxisd(truth.roll_deg * kDeg, Eigen::Vector3d::UnitX()))
+                                     .toRotationMatrix();
+  const Eigen::AngleAxisd err(s.q_nb.toRotationMatrix() * C_true.transpose());
+  const Eigen::Vector3d phi = -err.angle() * err.axis();
   const NeesEpoch e{nees(dr, P.block<3, 3>(fusion::kPos, fusion::kPos)), nees(dv, P.block<3, 3>(fusion::kVel, fusion::kVel)),
                     nees(phi, P.block<3, 3>(fusion::kAtt, fusion::kAtt))};
   s_.nees_pos.add(e.position);

@@ -5,6 +5,7 @@
 
 #include "hins/calib/axis_tilt.hpp"
 #include "hins/sim/accelerometer_at_point.hpp"
+#include "hins/sim/gimbal_truth_kinematics.hpp"
 #include "hins/sim/truth/interval_quadrature.hpp"
 
 namespace hins::sim {
@@ -100,7 +101,7 @@ TurntableRecord TurntableSimulator::sample(std::int64_t k) {
   Eigen::Vector3d rate = Eigen::Vector3d::Zero(), force = Eigen::Vector3d::Zero();
   for (std::size_t n = 0; n < quadrature.nodes.size(); ++n) {
     const double t = t_end - dt + quadrature.nodes[n] * dt;
-    const calib::ModuleKinematics m = calib::module_kinematics(setup_.program.at(t), site_, true_offset_b_m_);
+    const calib::ModuleKinematics m = gimbal_truth_kinematics(setup_.program.at(t), site_, true_offset_b_m_);
     const double w = quadrature.weights[n];
     for (int i = 0; i < sensing::kRedundantChannels; ++i)
       a[i] += w * specific_force_along(g.channels[i].rho_b_m * grow, g.channels[i].e_b, m.f_O_b_mps2,

@@ -5,6 +5,7 @@
 hins_add_test(sim_turntable_test
   SOURCES
     calibrate_command_test.cpp
+    gimbal_truth_kinematics_test.cpp
     calibration_file_test.cpp
     turntable_calibration_test.cpp
     turntable_log_test.cpp

@@ -17,8 +17,25 @@ endif()
 option(HINS_BUILD_HOST_SIM "Build host_sim (hins-sim, hins-tlm) and the tests" ${_hins_with_os})
 option(HINS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
-# Warnings are errors everywhere in the project's own code.
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
+# Warnings are errors in the project's own code on the compilers it is built and tested with
+# (Debian 12's GCC 12, its cross GCCs, Clang 14): CI, the presets and every developer build. A
+# newer compiler's new warnings must not break a user's release build, so there they stay
+# warnings unless asked for (-DHINS_WERROR=ON).
+if((CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13) OR
+   (CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 15))
+  set(_hins_werror_default ON)
+else()
+  set(_hins_werror_default OFF)
+endif()
+option(HINS_WERROR "Treat warnings as errors (default: on for the compilers the project is tested with)"
+       ${_hins_werror_default})
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(HINS_WERROR)
+  add_compile_options(-Werror)
+elseif(_hins_werror_default STREQUAL "OFF")
+  message(STATUS "hins: ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} is newer than the tested compilers: "
+                 "warnings are not errors (-DHINS_WERROR=ON to make them so)")
+endif()
 # GCC 12's -Wrestrict misfires inside libstdc++'s std::string operator+ at -O3 on 32-bit targets
 # (armhf-linux; GCC bug 105651, fixed in 13): off there only.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13 AND CMAKE_SIZEOF_VOID_P EQUAL 4)

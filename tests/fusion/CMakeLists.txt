@@ -7,8 +7,9 @@ hins_add_test(fusion_nav_history_test SOURCES nav_history_test.cpp LIBS hins_fus
 hins_add_test(fusion_config_test SOURCES fusion_config_test.cpp LIBS hins_fusion)
 hins_add_test(fusion_filter_contract_test SOURCES filter_contract_test.cpp LIBS hins_fusion)
 hins_add_test(fusion_filter_flight_test SOURCES filter_flight_test.cpp LIBS ${_flight_libs})
+# The filter-consistency Monte-Carlo (~20 s on one core): in the CI suite since issue 23.
 hins_add_test(fusion_consistency_mc_test SOURCES consistency_monte_carlo_test.cpp LIBS ${_flight_libs}
-  LABELS long TIMEOUT 1200)
+  TIMEOUT 1200)
 hins_add_test(fusion_no_alloc_test SOURCES no_alloc_test.cpp LIBS hins_fusion hins_test_allocation_counter)
 
 # The covariance over a long spinning cruise: 30 min in the normal suite, 24 h with the label long.

@@ -1,4 +1,4 @@
-// Consistency over seeds (label long, ~1 min of CPU) on simulated seed flights with the
+// Consistency over seeds (~1 min of CPU; in the CI suite since issue 23, no longer label long) on simulated seed flights with the
 // reference board's errors. Each run holds few independent samples of a receiver error
 // correlated over 300 s, hence the wide acceptance bands.
 #include <gtest/gtest.h>

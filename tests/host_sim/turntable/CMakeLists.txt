@@ -19,14 +19,14 @@ hins_add_test(sim_turntable_table1_test
   LABELS long
   TIMEOUT 1200)
 # End to end (docs/calibration.md): the module of seed-uncalibrated calibrated, then flown; the
-# full flights that give the docs' table are LABELS long.
+# full flights that give the docs' table run in the CI suite (~15 s).
 hins_add_test(sim_calibration_end_to_end_test
   SOURCES calibration_end_to_end_test.cpp
   LIBS hins_sim_turntable hins_sim_cli hins_test_input_error)
+# Two whole seed-uncalibrated flights (~15 s on one core): in the CI suite since issue 23.
 hins_add_test(sim_calibration_end_to_end_flight_test
   SOURCES calibration_end_to_end_flight_test.cpp
   LIBS hins_sim_turntable hins_sim_cli
-  LABELS long
   TIMEOUT 600)
 # The end-to-end ABINS rate error table of docs/calibration.md (prints it; not a test).
 add_executable(calibration_end_to_end_report calibration_end_to_end_report.cpp)

@@ -107,6 +107,27 @@ TEST(AbinsHybrid, MinimumDwellLimitsChatterAroundTheThreshold) {
   EXPECT_GE(eager.switch_count(), 40u);  // hysteresis alone: two switches per 5 Hz period
 }
 
+TEST(AbinsHybrid, ARedundantDropoutReturnsToAbinsAtItsFirstCycleBackNotAfterTheDwell) {
+  // 360 deg/s, the gyro 0.1 % high: ABINS from the start; cycles 20..23 without the redundant
+  // block (an arm chip's FIFO overflowed after missed ticks).
+  HybridRateSwitch h = started();
+  std::vector<RateSource> src;
+  for (int k = 0; k < 40; ++k) {
+    sensing::CycleSample s = test::exact_sample(test::spin(360 * kRadPerDeg), k);
+    s.gyro_radps.x() *= 1.001;
+    if (k >= 20 && k < 24) s.health |= sensing::kRedundantMissing;
+    const RateSourceResult r = h.update(s);
+    src.push_back(r.source);
+    if (k >= 24) {
+      EXPECT_NEAR(r.omega_b_radps.x(), 360 * kRadPerDeg, 1e-9) << "cycle " << k;
+    }
+  }
+  EXPECT_EQ(src[19], RateSource::abins);
+  for (int k = 20; k < 24; ++k) EXPECT_EQ(src[k], RateSource::gyro) << "cycle " << k;
+  EXPECT_EQ(src[24], RateSource::abins);
+  EXPECT_EQ(h.switch_count(), 3u);  // up at the start, down at the dropout, up at its end
+}
+
 TEST(AbinsHybrid, GyroSaturationForcesAbinsInsideTheDwellAndAboveTheRange) {
   AbinsConfig c;
   c.geometry = seed_geometry(0.1);

@@ -107,13 +107,11 @@ TEST_P(MissedTicksFlight, RollWithinAMillidegreeOfTheUninterruptedRun) {
 }
 
 const std::vector<std::string> kDevices = {"sensors.source=devices"};
-// On the device path the chips' FIFOs bound what a catch-up can read: one missed tick (20 ms
-// between drains) is within every FIFO; from three on (40 ms, > 32 samples) the ADXL35x FIFO
-// (32 samples) overflows and its stream restarts, ABINS has no pairs for those cycles and the
-// hybrid switch carries ω_x on the x-gyro for its 0.5 s dwell (the gyro's noise then differs
-// from the uninterrupted run's ABINS noise: 0.004 deg); after ten (> 2 KiB) the ICM-42688-P's
-// overflows too and the gap is bridged (docs/navigation.md).
-constexpr double kAccelFifoOverflowedDeg = 1e-2;
+// On the device path one missed tick (20 ms between drains) is within every chip's FIFO; from
+// three on (40 ms, > 32 samples) the ADXL35x FIFO overflows and its stream restarts, so ABINS
+// has no pairs for those cycles (the x-gyro carries ω_x, the hybrid switch resumes ABINS as soon
+// as the pairs are back); after ten (> 2 KiB) the ICM-42688-P's overflows too and the gap is
+// bridged (docs/navigation.md).
 
 INSTANTIATE_TEST_SUITE_P(
     Seed, MissedTicksFlight,
@@ -124,8 +122,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"exact_dropped_3", "seed-ideal", {}, "dropped_samples", 3},
                       Case{"exact_dropped_10", "seed-ideal", {}, "dropped_samples", 10},
                       Case{"devices_missed_1", "seed-ideal", kDevices, "missed_ticks", 1},
-                      Case{"devices_missed_3", "seed-ideal", kDevices, "missed_ticks", 3, kAccelFifoOverflowedDeg},
-                      Case{"devices_missed_10", "seed-ideal", kDevices, "missed_ticks", 10, kAccelFifoOverflowedDeg}),
+                      Case{"devices_missed_3", "seed-ideal", kDevices, "missed_ticks", 3},
+                      Case{"devices_missed_10", "seed-ideal", kDevices, "missed_ticks", 10}),
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 }  // namespace

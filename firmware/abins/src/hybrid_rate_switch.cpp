@@ -44,6 +44,7 @@ AbinsCheck HybridRateSwitch::init(const AbinsConfig& config) {
   previous_gyro_.setZero();
   previous_t_us_ = 0;
   previous_dt_us_ = 0;
+  dropped_out_ = false;
   track_ = {};
   since_switch_us_ = dwell_us_;
   switch_count_ = 0;
@@ -109,10 +110,17 @@ RateSourceResult HybridRateSwitch::update(const sensing::CycleSample& s) {
   RateSource next = source_;
   if (!r.abins_valid) next = RateSource::gyro;
   else if (gyro_out) next = RateSource::abins;
+  else if (dropped_out_ && std::abs(g.x()) >= release_radps_) next = RateSource::abins;  // the pairs are back
   else if (since_switch_us_ >= dwell_us_) {
     if (source_ == RateSource::gyro && std::abs(g.x()) >= switch_radps_) next = RateSource::abins;
     if (source_ == RateSource::abins && std::abs(x.omega) < release_radps_) next = RateSource::gyro;
   }
+  // Forced off ABINS only because the redundant block delivered nothing (a FIFO overflow after
+  // missed ticks, a chip restarting): no chatter to damp, so ABINS resumes as soon as its pairs
+  // are back, without the dwell, while the spin still calls for it.
+  if ((s.health & sensing::kRedundantMissing) != 0 && source_ == RateSource::abins) dropped_out_ = true;
+  if (next == RateSource::abins || (r.abins_valid && !dropped_out_)) dropped_out_ = false;
+  if (r.abins_valid && dropped_out_ && next == RateSource::gyro) dropped_out_ = false;
   if (next != source_) {
     source_ = next;
     ++switch_count_;

@@ -18,7 +18,9 @@
 // hysteresis_dps, and neither sooner than min_dwell_s after the previous switch. Forced, dwell
 // or not: ABINS when the x-gyro is saturated (its bit in sensing::saturated_channels, or
 // |ω_x| >= gyro_range_dps) or the IMU is missing; the gyro when the redundant block is missing
-// or a channel the z-pair estimate needs (a3, a6, a8) is saturated. A saturated y-pair channel
+// or a channel the z-pair estimate needs (a3, a6, a8) is saturated; forced off ABINS by a
+// missing redundant block, back to ABINS at its first cycle with the block again, no dwell,
+// while |ω_x| >= switch_dps - hysteresis_dps (a dropout is no chatter). A saturated y-pair channel
 // (a2, a5) drops that pair only: ω_x then comes from the z pair alone (weight 1), twice the
 // variance for that cycle, no switch. a1, a4, a7, a9 do not enter ω_x; f_O_b_mps2 carries
 // whatever its channels read (saturated_channels says which clipped). enabled = false: the
@@ -101,6 +103,7 @@ class HybridRateSwitch {
   bool has_previous_ = false;
   Eigen::Vector3d previous_gyro_ = Eigen::Vector3d::Zero();
   std::int64_t previous_t_us_ = 0, previous_dt_us_ = 0;  // the previous interval (t - dt, t]
+  bool dropped_out_ = false;  // in ABINS until the redundant block went missing
   XRate track_;  // eq. (5) track of the selected ω_x
   std::int64_t since_switch_us_ = 0;
   std::uint32_t switch_count_ = 0;
